@@ -1,5 +1,6 @@
 #pragma once
-/// \file The verbs of the `velum` command line, as library functions (the app only parses).
+/// \file The verbs of the `velum` command line, as library functions (the app only parses);
+/// `validate` lives in validate_command.cpp.
 #include <filesystem>
 #include <string>
 #include <utility>
