@@ -132,7 +132,7 @@ void BM_Step3D(benchmark::State& state, const std::string& integrator) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
 #endif
   Model<3> model(cached_sheet(state.range(0)));
-  model.membrane().clamp_patch("left");
+  model.clamp_patch("left");
   model.add("spring/linear", {{"E", 1e3}, {"h", 0.01}});
   model.add("bend/dihedral", {{"kb", 1e-3}});
   model.add("damping/viscous", {{"gamma", 1e-3}});

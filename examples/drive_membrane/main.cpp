@@ -39,7 +39,7 @@ bool drive_cantilever() {
   model.add("spring/linear", {{"k", 1.0e4}}); // N/m, nearly inextensible
   model.add("bend/angle", {{"EI", EI}, {"kb_from", std::string("segment")}}); // kb = EI/ds
   model.add("damping/viscous", {{"gamma", 0.15}}); // about critical for the first mode
-  model.membrane().clamp_patch("leading_edge");
+  model.clamp_patch("leading_edge");               // tangent held at x = 0 (method S.16)
 
   st::SolverInterface<2> si(std::move(model), {"semi-implicit-euler", 4});
   const int n = si.n_markers();
@@ -54,26 +54,28 @@ bool drive_cantilever() {
     si.advance(dt);
   }
   const double tip = -si.membrane().positions().back()[1];
-  // Static small-deflection solution of the discrete beam: the first segment is clamped (two
-  // pinned nodes, thesis ch. 4.1), node i >= 2 carries q ds (the tip q ds / 2, eq. 3.23's halves),
-  // hinge i turns by M_i / kb with kb = EI / ds, and the tip moves by sum_i theta_i (x_tip - x_i).
+  // Static small-deflection solution of the discrete beam: node 0 pinned, its tangent held by
+  // the clamp's ghost hinge (stiffness 2 kb, method S.16), node i >= 1 carries q ds (the tip
+  // q ds / 2, eq. 3.23's halves), hinge i turns by M_i / kb with kb = EI / ds, and the tip moves
+  // by sum_i theta_i (x_tip - x_i).
   const double ds = L / (n_nodes - 1);
   const auto load = [&](int j) { return j == n_nodes - 1 ? 0.5 * q * ds : q * ds; };
   double discrete = 0.0;
-  for (int i = 1; i < n_nodes - 1; ++i) {
+  for (int i = 0; i < n_nodes - 1; ++i) {
     double moment = 0.0;
     for (int j = i + 1; j < n_nodes; ++j) moment += load(j) * (j - i) * ds;
-    discrete += moment * ds / EI * (n_nodes - 1 - i) * ds;
+    const double kb = (i == 0 ? 2.0 : 1.0) * EI / ds;
+    discrete += moment / kb * (n_nodes - 1 - i) * ds;
   }
   const double err = std::abs(tip / discrete - 1.0);
-  // The continuous cantilever (Euler–Bernoulli q l^4 / (8 EI)) clamped at x = 0 or at x = ds
-  // brackets the discrete one.
-  const double upper = q * std::pow(L, 4) / (8.0 * EI),
-               lower = q * std::pow(L - ds, 4) / (8.0 * EI);
+  // The continuous cantilever (Euler-Bernoulli q L^4 / (8 EI)): the clamp is second order, so
+  // the discrete beam is within a few ds^2 of it.
+  const double beam = q * std::pow(L, 4) / (8.0 * EI);
+  const double beam_err = std::abs(tip / beam - 1.0);
   std::printf("cantilever: tip deflection %.7e m; discrete beam %.7e m (error %.1e); "
-              "Euler-Bernoulli q l^4/(8EI) for l = L - ds .. L: %.4e .. %.4e m\n",
-              tip, discrete, err, lower, upper);
-  return err < 1e-3 && tip > lower && tip < upper;
+              "Euler-Bernoulli q L^4/(8EI) %.7e m (error %.1e, ds^2 = %.1e)\n",
+              tip, discrete, err, beam, beam_err, ds * ds);
+  return err < 1e-3 && beam_err < 4.0 * ds * ds;
 }
 
 bool run_case_string() {

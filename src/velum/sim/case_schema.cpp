@@ -93,8 +93,11 @@ config::Section membrane_schema() {
   mass.add_float("width").greater_than(0).default_value(1.0).unit("m").doc("span b (2D)");
   m.add_table_array("force", structure::force_schema());
   auto& bc = m.table_array("bc", "Boundary conditions on named patches");
-  bc.add_choice("kind", {"pin", "clamp"})
-      .doc("pin: patch nodes fixed; clamp: patch and next row fixed");
+  bc.add_choice("kind", {"pin", "clamp", "pin_two_rows"})
+      .doc("pin: patch nodes fixed; clamp: patch nodes fixed and the rest tangent (2D, at an end) "
+           "or slope across the edge (3D) held there, second order (method (S.16)); "
+           "pin_two_rows: patch and next row of nodes fixed (the thesis's clamp, half a spacing "
+           "further in)");
   bc.add_string("patch").doc("patch name (e.g. leading_edge)");
   auto& init = m.section("initial", "Initial state (the rest shape is the mesh as generated)");
   init.add_float_array("velocity")

@@ -97,10 +97,14 @@ build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
   }
   for (const config::Node& bc : t.array("bc")) {
     try {
-      if (bc.get<std::string>("kind") == "pin")
-        model.membrane().pin_patch(bc.get<std::string>("patch"));
+      const auto kind = bc.get<std::string>("kind");
+      const auto patch = bc.get<std::string>("patch");
+      if (kind == "pin")
+        model.membrane().pin_patch(patch);
+      else if (kind == "pin_two_rows")
+        model.membrane().pin_two_rows(patch);
       else
-        model.membrane().clamp_patch(bc.get<std::string>("patch"));
+        model.clamp_patch(patch); // after the force terms, whose ghost hinges it adds (S.16)
     } catch (const Error& e) {
       bc.fail("patch", e.what());
     }

@@ -8,10 +8,14 @@
 #include "velum/core/vec.hpp"
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <string>
 
 namespace velum::structure {
+
+template <int Dim>
+struct GhostHinge; // forces/clamp.hpp
 
 template <int Dim>
 class ForceTerm {
@@ -38,6 +42,13 @@ public:
   virtual bool zero_at_rest() const = 0;
   /// Elements the term loops over (edges, hinges, triangles, nodes), for benchmarks.
   virtual std::size_t n_elements() const = 0;
+  /// What a clamp at the ghost hinges `geometry` (k_b still 0) adds for this term, method
+  /// (S.16): bending terms return the mirrored ghost hinges with their own k_b and energy;
+  /// terms without a bending moment return nullptr (for them a clamp is a pin).
+  virtual std::unique_ptr<ForceTerm<Dim>>
+  clamp_term(std::span<const GhostHinge<Dim>> /*geometry*/) const {
+    return nullptr;
+  }
 };
 
 /// The two bending energies of thesis eqs. (3.5) and (3.6).

@@ -82,13 +82,14 @@ void Membrane<Dim>::pin_patch(const std::string& patch) {
 }
 
 template <int Dim>
-void Membrane<Dim>::clamp_patch(const std::string& patch) {
+void Membrane<Dim>::pin_two_rows(const std::string& patch) {
   const auto& nodes = topology_->patch(patch);
   if constexpr (Dim == 3)
-    VELUM_CHECK(nodes.size() >= 2,
-                "cannot clamp patch '{}': it has {} node, a clamped side needs at least 2 "
-                "(use pin for a single node)",
-                patch, nodes.size());
+    VELUM_CHECK(
+        nodes.size() >= 2,
+        "cannot pin two rows at patch '{}': it has {} node, a clamped side needs at least 2 "
+        "(use pin for a single node)",
+        patch, nodes.size());
   std::set<int> in(nodes.begin(), nodes.end());
   for (int v : nodes) pin(v);
   for (const auto& e : topology_->edges()) {

@@ -61,10 +61,11 @@ public:
   void pin(int node);
   /// Pins every node of a named patch (unknown names throw with a did-you-mean).
   void pin_patch(const std::string& patch);
-  /// Clamps a patch: pins its nodes and the next row of nodes (their edge neighbours), so the
-  /// first segment (2D: first two nodes) or the first row of cells (3D) stays rigid (thesis
-  /// ch. 4.1). 2D: the patch may be a single end node. 3D: the patch must hold >= 2 nodes.
-  void clamp_patch(const std::string& patch);
+  /// Pins a patch's nodes and the next row of nodes (their edge neighbours), so the first
+  /// segment (2D) or the first row of cells (3D) stays rigid: the thesis's clamp (ch. 4.1),
+  /// which clamps the beam at half a spacing from the patch (first order; method (S.16)).
+  /// Model::clamp_patch clamps at the patch. 3D: the patch must hold >= 2 nodes.
+  void pin_two_rows(const std::string& patch);
   void unpin_all();
   int n_pinned() const;
 

@@ -19,8 +19,24 @@ ForceTerm<Dim>& Model<Dim>::add(const std::string& style, const ParamTable& para
 template <int Dim>
 ForceTerm<Dim>& Model<Dim>::add(std::unique_ptr<ForceTerm<Dim>> term) {
   VELUM_CHECK(term != nullptr, "Model::add: null term");
+  std::vector<std::unique_ptr<ForceTerm<Dim>>> ghosts;
+  for (const auto& c : clamps_)
+    if (auto g = term->clamp_term(c)) ghosts.push_back(std::move(g));
   terms_.push_back(std::move(term));
-  return *terms_.back();
+  ForceTerm<Dim>& added = *terms_.back();
+  for (auto& g : ghosts) terms_.push_back(std::move(g));
+  return added;
+}
+
+template <int Dim>
+void Model<Dim>::clamp_patch(const std::string& patch) {
+  const auto& nodes = membrane_.topology().patch(patch);
+  auto geometry = clamp_geometry(membrane_, nodes, patch);
+  const std::size_t n = terms_.size(); // not the ghost terms appended below
+  for (std::size_t i = 0; i < n; ++i)
+    if (auto g = terms_[i]->clamp_term(geometry)) terms_.push_back(std::move(g));
+  membrane_.pin_patch(patch);
+  clamps_.push_back(std::move(geometry));
 }
 
 template <int Dim>

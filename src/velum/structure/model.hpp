@@ -2,6 +2,7 @@
 /// \file Model<Dim>: one membrane with its force terms and nodal external loads; evaluates the
 /// total nodal force of thesis algorithm 1 (terms + external loads, pinned nodes zeroed).
 #include "velum/structure/force_term.hpp"
+#include "velum/structure/forces/clamp.hpp"
 #include "velum/structure/membrane.hpp"
 #include "velum/structure/param_table.hpp"
 
@@ -24,8 +25,15 @@ public:
   /// Adds a term built by the registry on the membrane's *current* positions as rest shape
   /// (so add terms before moving the membrane). Returns the term.
   ForceTerm<Dim>& add(const std::string& style, const ParamTable& params = {});
-  /// Adds an already built term.
+  /// Adds an already built term (and, if the model has clamps, its ghost hinges there).
   ForceTerm<Dim>& add(std::unique_ptr<ForceTerm<Dim>> term);
+
+  /// Clamps a named patch, method (S.16): pins its nodes and holds the rest tangent there (2D:
+  /// every patch node must end the line) or the rest slope across its boundary edges (3D),
+  /// through each bending term's mirrored ghost hinges: the beam or plate clamped at the
+  /// patch, second order in the spacing. Terms added later get their ghost hinges too; without
+  /// a bending term a clamp is a pin. Clamp while the membrane is at rest, as for add().
+  void clamp_patch(const std::string& patch);
   const std::vector<std::unique_ptr<ForceTerm<Dim>>>& terms() const { return terms_; }
 
   /// Nodal external forces [N] added to every evaluation (e.g. hydrodynamic loads); zero
@@ -43,6 +51,7 @@ public:
 private:
   Membrane<Dim> membrane_;
   std::vector<std::unique_ptr<ForceTerm<Dim>>> terms_;
+  std::vector<std::vector<GhostHinge<Dim>>> clamps_;
   std::vector<VecD> external_;
 };
 

@@ -65,7 +65,7 @@ void run_tip_load(TipLoadRun& run) {
   const int n = run.n_nodes;
   Membrane<2> mem(line_topology(n), line_positions(n, tl_L));
   mem.set_masses({MassDistribution::equal, tl_mass}); // thesis: equal masses
-  mem.clamp_patch("root");                            // nodes 0 and 1
+  mem.pin_two_rows("root");                            // nodes 0 and 1
   Model<2> model(std::move(mem));
   model.add("spring/linear", {{"E", tl_E}, {"h", tl_h}, {"b", tl_b}});
   auto& bend = dynamic_cast<BendAngle&>(model.add(
@@ -229,7 +229,7 @@ std::vector<ValidationRow> validate_cantilever_gravity_csm3(bool quick) {
   const double t_end = quick ? 5.0 : 10.0;
   Membrane<2> mem(line_topology(n), line_positions(n, L));
   mem.set_masses({MassDistribution::lumped, 0.0, rho, h, b}); // 7 kg
-  mem.clamp_patch("root");
+  mem.pin_two_rows("root");
   Model<2> model(std::move(mem));
   model.add("spring/linear", {{"E", Ep}, {"h", h}, {"b", b}});
   model.add("bend/angle", {{"E", Ep}, {"h", h}, {"b", b}, {"kb_from", std::string("cantilever")}});
@@ -410,7 +410,7 @@ void run_plate(PlateRun& run) {
   auto pm = plate_mesh(run.n, L, run.four);
   Membrane<3> mem(pm.topo, pm.x);
   mem.set_masses({MassDistribution::lumped, 0.0, rho, h});
-  mem.clamp_patch(clamp);
+  mem.pin_two_rows(clamp);
   Model<3> model(std::move(mem));
   model.add("spring/linear", {{"E", E}, {"h", h}});
   model.add("bend/dihedral",

@@ -43,7 +43,7 @@ Model<2> filament() {
   auto m = testing::line(8, 1.0);
   Membrane<2> mem(m.topo, m.x);
   mem.set_masses({MassDistribution::lumped, 1.0});
-  mem.clamp_patch("root");
+  mem.pin_two_rows("root");
   Model<2> model(std::move(mem));
   model.add("spring/linear", {{"k", 200.0}});
   model.add("bend/angle", {{"kb", 0.5}, {"energy", std::string("cosine")}});
@@ -56,7 +56,7 @@ Model<3> plate() {
   auto s = testing::sheet(3, 3, 1.0, 1.0);
   Membrane<3> mem(s.topo, s.x);
   mem.set_masses({MassDistribution::lumped, 1.0});
-  mem.clamp_patch("left");
+  mem.pin_two_rows("left");
   Model<3> model(std::move(mem));
   model.add("spring/linear", {{"E", 100.0}, {"h", 0.1}});
   model.add("bend/dihedral", {{"kb", 0.05}});

@@ -62,15 +62,15 @@ TEST(Membrane, BadMassesAreErrors) {
 TEST(Membrane, ClampPinsTwoNodes2DAndTwoRows3D) {
   auto m = testing::line(6, 1.0);
   Membrane<2> mem(m.topo, m.x);
-  mem.clamp_patch("root");
+  mem.pin_two_rows("root");
   EXPECT_EQ(mem.n_pinned(), 2);
   EXPECT_TRUE(mem.is_pinned(0));
   EXPECT_TRUE(mem.is_pinned(1));
-  EXPECT_ERROR_HAS(mem.clamp_patch("rot"), "did you mean 'root'");
+  EXPECT_ERROR_HAS(mem.pin_two_rows("rot"), "did you mean 'root'");
 
   auto s = testing::sheet(4, 3, 2.0, 1.5);
   Membrane<3> sh(s.topo, s.x);
-  sh.clamp_patch("left"); // 4 nodes at x = 0 and the 4 at x = 0.5
+  sh.pin_two_rows("left"); // 4 nodes at x = 0 and the 4 at x = 0.5
   EXPECT_EQ(sh.n_pinned(), 8);
   for (int j = 0; j <= 3; ++j) {
     EXPECT_TRUE(sh.is_pinned(j * 5));
@@ -79,14 +79,14 @@ TEST(Membrane, ClampPinsTwoNodes2DAndTwoRows3D) {
   }
   auto one = s.topo->with_patches({{"corner", {0}}});
   Membrane<3> sc(one, s.x);
-  EXPECT_ERROR_HAS(sc.clamp_patch("corner"), "needs at least 2");
+  EXPECT_ERROR_HAS(sc.pin_two_rows("corner"), "needs at least 2");
 }
 
 TEST(Membrane, PinnedNodesDoNotMove) {
   auto m = testing::line(6, 1.0);
   Membrane<2> mem(m.topo, m.x);
   mem.set_masses({MassDistribution::equal, 1.0});
-  mem.clamp_patch("root");
+  mem.pin_two_rows("root");
   Model<2> model(std::move(mem));
   model.add("spring/linear", {{"k", 100.0}});
   model.add("bend/angle", {{"kb", 1.0}});

@@ -63,7 +63,7 @@ TEST(Parallel, ThreadCountDoesNotChangeAStep) {
       omp_set_num_threads(threads); // the layout does not depend on it
       Membrane<3> mem(s.topo, s.x);
       mem.set_masses({MassDistribution::lumped, 1.0});
-      mem.clamp_patch("left");
+      mem.pin_two_rows("left");
       Model<3> model(std::move(mem));
       model.add("spring/linear", {{"E", 1e3}, {"h", 0.01}});
       model.add("bend/dihedral", {{"kb", 1e-3}});

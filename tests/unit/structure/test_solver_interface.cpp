@@ -79,7 +79,7 @@ TEST(SolverInterface, SubstepsEqualSmallerSteps) {
     auto m = testing::line(6, 1.0);
     Membrane<2> mem(m.topo, m.x);
     mem.set_masses({MassDistribution::equal, 1.0});
-    mem.clamp_patch("root");
+    mem.pin_two_rows("root");
     Model<2> model(std::move(mem));
     model.add("spring/linear", {{"k", 50.0}});
     model.add("bend/angle", {{"kb", 0.2}});
@@ -102,7 +102,7 @@ TEST(SolverInterface, RestoredSnapshotRepeatsTheStepBitwise) {
   auto m = testing::line(6, 1.0);
   Membrane<2> mem(m.topo, m.x);
   mem.set_masses({MassDistribution::lumped, 1.0});
-  mem.clamp_patch("root");
+  mem.pin_two_rows("root");
   Model<2> model(std::move(mem));
   model.add("spring/linear", {{"k", 50.0}});
   model.add("bend/angle", {{"kb", 0.2}});

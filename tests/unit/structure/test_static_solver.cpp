@@ -14,7 +14,7 @@ TEST(StaticSolver, CantileverChainMatchesBeamUnderSmallTipLoad) {
   const double L = 1.0, EI = 2.0, P = 1e-4;
   auto m = testing::line(17, L);
   Membrane<2> mem(m.topo, m.x);
-  mem.clamp_patch("root");
+  mem.pin_two_rows("root");
   Model<2> model(std::move(mem));
   model.add("spring/linear", {{"k", 1e4}});
   model.add("bend/angle", {{"EI", EI}, {"kb_from", std::string("cantilever")}});
@@ -35,7 +35,7 @@ TEST(StaticSolver, LargeDeflectionPlateConvergesInOneLoadStep) {
   // stepping; the equilibrium has zero force at every free node.
   auto m = testing::sheet(6, 6, 1.0, 1.0);
   Membrane<3> mem(m.topo, m.x);
-  mem.clamp_patch("left");
+  mem.pin_two_rows("left");
   Model<3> model(std::move(mem));
   model.add("spring/linear", {{"E", 1e6}, {"h", 0.05}});
   model.add("bend/dihedral", {{"B", 10.0}});

@@ -1,6 +1,7 @@
 #include "velum/structure/forces/bending.hpp"
 
 #include "velum/core/error.hpp"
+#include "velum/structure/forces/clamp.hpp"
 #include "velum/structure/laws.hpp"
 
 #include <cmath>
@@ -67,39 +68,45 @@ BendAngleParams BendAngleParams::from(const ParamTable& t) {
 }
 
 BendAngle::BendAngle(const Membrane<2>& rest, const Params& p)
-    : kind_(p.energy), straight_(p.straight) {
+    : kind_(p.energy), straight_(p.straight), kb_from_(p.kb_from), kb_given_(p.kb),
+      EI_(p.bending_stiffness()) {
   const auto& topo = rest.topology();
   const auto& x = rest.positions();
   const auto& edges = topo.edges();
-  const double EI = p.bending_stiffness();
-  const double L = rest.measure();
   const double n = topo.n_nodes() - 2.0;
+  kb_cantilever_ = EI_ / rest.measure() * n * (2.0 * n + 1.0) / (2.0 * (n + 1.0));
   for (const auto& h : topo.hinges()) {
     const auto& xa = x[h.nodes[0]];
     const auto& xb = x[h.nodes[1]];
     const auto& xc = x[h.nodes[2]];
     theta0_.push_back(p.straight ? 0.0 : law::angle2d(xa, xb, xc));
-    double kb = p.kb;
-    switch (p.kb_from) {
-    case AngleStiffness::given:
-      break;
-    case AngleStiffness::cantilever:
-      kb = EI / L * n * (2.0 * n + 1.0) / (2.0 * (n + 1.0)); // method (S.8a), thesis 4.1
-      break;
-    case AngleStiffness::segment: {
-      const auto& e0 = edges[h.edges[0]];
-      const auto& e1 = edges[h.edges[1]];
-      const double ds = 0.5 * (norm(x[e0.b] - x[e0.a]) + norm(x[e1.b] - x[e1.a]));
-      kb = EI / ds; // method (S.8b)
-      break;
-    }
-    }
+    const auto& e0 = edges[h.edges[0]];
+    const auto& e1 = edges[h.edges[1]];
+    const double kb = hinge_stiffness(0.5 * (norm(x[e0.b] - x[e0.a]) + norm(x[e1.b] - x[e1.a])));
     VELUM_CHECK(kb > 0.0, "bend/angle: k_b = {} on hinge at node {}: expected > 0", kb, h.nodes[1]);
     kb_.push_back(kb);
     const double t0 = theta0_.back();
     h_.push_back({h.nodes[0], h.nodes[1], h.nodes[2], kb, t0, std::cos(t0), std::sin(t0)});
   }
   part_.emplace(h_, topo.n_nodes(), [](const H& q) { return std::array<int, 3>{q.a, q.b, q.c}; });
+}
+
+double BendAngle::hinge_stiffness(double ds) const {
+  switch (kb_from_) {
+  case AngleStiffness::given:
+    return kb_given_;
+  case AngleStiffness::cantilever:
+    return kb_cantilever_; // method (S.8a), thesis 4.1
+  case AngleStiffness::segment:
+    return EI_ / ds; // method (S.8b)
+  }
+  return 0.0;
+}
+
+std::unique_ptr<ForceTerm<2>> BendAngle::clamp_term(std::span<const GhostHinge<2>> geometry) const {
+  std::vector<GhostHinge<2>> h(geometry.begin(), geometry.end());
+  for (auto& g : h) g.kb = hinge_stiffness(g.length); // both edges of the ghost hinge: length
+  return std::make_unique<MirrorClamp<2>>(kind_, std::move(h));
 }
 
 std::vector<ParamTable> BendAngle::examples() {
@@ -170,29 +177,15 @@ BendDihedralParams BendDihedralParams::from(const ParamTable& t) {
 }
 
 BendDihedral::BendDihedral(const Membrane<3>& rest, const Params& p)
-    : kind_(p.energy), flat_(p.flat) {
+    : kind_(p.energy), flat_(p.flat), kb_from_(p.kb_from), kb_given_(p.kb), B_(p.B),
+      plate_factor_(p.plate_factor) {
   const auto& topo = rest.topology();
   const auto& x = rest.positions();
   const auto area = cell_measures(topo, x);
   for (const auto& h : topo.hinges()) {
     const auto [a, b, c, d] = h.nodes;
     theta0_.push_back(p.flat ? 0.0 : law::dihedral(x[a], x[b], x[c], x[d]).theta);
-    const double e2 = norm2(x[b] - x[a]);
-    const double A12 = area[h.faces[0]] + area[h.faces[1]];
-    double kb = p.kb;
-    switch (p.kb_from) {
-    case DihedralStiffness::given:
-      break;
-    case DihedralStiffness::fedosov:
-      kb = 2.0 * p.B / std::sqrt(3.0);
-      break; // thesis 2.38
-    case DihedralStiffness::sphere:
-      kb = 3.0 * p.B * e2 / A12;
-      break; // method (S.14)
-    case DihedralStiffness::plate:
-      kb = p.plate_factor * p.B * e2 / A12;
-      break; // (S.15)
-    }
+    const double kb = hinge_stiffness(norm2(x[b] - x[a]), area[h.faces[0]] + area[h.faces[1]]);
     kb_.push_back(kb);
     const double t0 = theta0_.back();
     if (kind_ == BendEnergy::cosine)
@@ -203,6 +196,28 @@ BendDihedral::BendDihedral(const Membrane<3>& rest, const Params& p)
   part_.emplace(h_, topo.n_nodes(), [](const H& q) {
     return std::array<int, 4>{q.a, q.b, q.c, q.d};
   });
+}
+
+double BendDihedral::hinge_stiffness(double e2, double A12) const {
+  switch (kb_from_) {
+  case DihedralStiffness::given:
+    return kb_given_;
+  case DihedralStiffness::fedosov:
+    return 2.0 * B_ / std::sqrt(3.0); // thesis 2.38
+  case DihedralStiffness::sphere:
+    return 3.0 * B_ * e2 / A12; // method (S.14)
+  case DihedralStiffness::plate:
+    return plate_factor_ * B_ * e2 / A12; // (S.15)
+  }
+  return 0.0;
+}
+
+std::unique_ptr<ForceTerm<3>>
+BendDihedral::clamp_term(std::span<const GhostHinge<3>> geometry) const {
+  std::vector<GhostHinge<3>> h(geometry.begin(), geometry.end());
+  // the ghost face mirrors the real one: A1 + A2 = 2 A (S.16b)
+  for (auto& g : h) g.kb = hinge_stiffness(g.length * g.length, 2.0 * g.area);
+  return std::make_unique<MirrorClamp<3>>(kind_, std::move(h));
 }
 
 std::vector<ParamTable> BendDihedral::examples() {

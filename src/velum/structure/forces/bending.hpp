@@ -49,6 +49,7 @@ public:
   bool is_internal() const override { return true; }
   bool zero_at_rest() const override { return !straight_; }
   std::size_t n_elements() const override { return h_.size(); }
+  std::unique_ptr<ForceTerm<2>> clamp_term(std::span<const GhostHinge<2>> geometry) const override;
   /// Per-hinge k_b [N m] and rest angle [rad].
   const std::vector<double>& stiffness() const { return kb_; }
   const std::vector<double>& rest_angle() const { return theta0_; }
@@ -58,8 +59,12 @@ private:
     int a, b, c;
     double kb, theta0, cos0, sin0;
   };
+  /// k_b of a hinge whose two edges have mean rest length ds (S.8).
+  double hinge_stiffness(double ds) const;
   BendEnergy kind_;
   bool straight_;
+  AngleStiffness kb_from_;
+  double kb_given_ = 0.0, EI_ = 0.0, kb_cantilever_ = 0.0;
   std::vector<H> h_;
   std::optional<Partition> part_;
   std::vector<double> kb_, theta0_;
@@ -101,6 +106,7 @@ public:
   bool is_internal() const override { return true; }
   bool zero_at_rest() const override { return !flat_; }
   std::size_t n_elements() const override { return h_.size(); }
+  std::unique_ptr<ForceTerm<3>> clamp_term(std::span<const GhostHinge<3>> geometry) const override;
   const std::vector<double>& stiffness() const { return kb_; }
   const std::vector<double>& rest_angle() const { return theta0_; }
 
@@ -111,8 +117,12 @@ private:
     int a, b, c, d;
     double p, q;
   };
+  /// k_b of a hinge with rest edge length squared e2 and face areas A1 + A2 = A12 (S.14-15).
+  double hinge_stiffness(double e2, double A12) const;
   BendEnergy kind_;
   bool flat_;
+  DihedralStiffness kb_from_;
+  double kb_given_ = 0.0, B_ = 0.0, plate_factor_ = 1.0;
   std::vector<H> h_;
   std::optional<Partition> part_;
   std::vector<double> kb_, theta0_;
