@@ -39,7 +39,7 @@ bool drive_cantilever() {
   model.add("spring/linear", {{"k", 1.0e4}}); // N/m, nearly inextensible
   model.add("bend/angle", {{"EI", EI}, {"kb_from", std::string("segment")}}); // kb = EI/ds
   model.add("damping/viscous", {{"gamma", 0.15}}); // about critical for the first mode
-  model.clamp_patch("leading_edge");               // tangent held at x = 0 (method S.16)
+  model.clamp_patch("leading_edge");               // tangent held at x = 0 (method S.28)
 
   st::SolverInterface<2> si(std::move(model), {"semi-implicit-euler", 4});
   const int n = si.n_markers();
@@ -55,7 +55,7 @@ bool drive_cantilever() {
   }
   const double tip = -si.membrane().positions().back()[1];
   // Static small-deflection solution of the discrete beam: node 0 pinned, its tangent held by
-  // the clamp's ghost hinge (stiffness 2 kb, method S.16), node i >= 1 carries q ds (the tip
+  // the clamp's ghost hinge (stiffness 2 kb, method S.28), node i >= 1 carries q ds (the tip
   // q ds / 2, eq. 3.23's halves), hinge i turns by M_i / kb with kb = EI / ds, and the tip moves
   // by sum_i theta_i (x_tip - x_i).
   const double ds = L / (n_nodes - 1);

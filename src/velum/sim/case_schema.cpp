@@ -95,7 +95,7 @@ config::Section membrane_schema() {
   auto& bc = m.table_array("bc", "Boundary conditions on named patches");
   bc.add_choice("kind", {"pin", "clamp", "pin_two_rows"})
       .doc("pin: patch nodes fixed; clamp: patch nodes fixed and the rest tangent (2D, at an end) "
-           "or slope across the edge (3D) held there, second order (method (S.16)); "
+           "or slope across the edge (3D) held there, second order (method (S.28)); "
            "pin_two_rows: patch and next row of nodes fixed (the thesis's clamp, half a spacing "
            "further in)");
   bc.add_string("patch").doc("patch name (e.g. leading_edge)");

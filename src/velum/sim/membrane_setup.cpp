@@ -104,7 +104,7 @@ build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
       else if (kind == "pin_two_rows")
         model.membrane().pin_two_rows(patch);
       else
-        model.clamp_patch(patch); // after the force terms, whose ghost hinges it adds (S.16)
+        model.clamp_patch(patch); // after the force terms, whose ghost hinges it adds (S.28)
     } catch (const Error& e) {
       bc.fail("patch", e.what());
     }

@@ -43,7 +43,7 @@ public:
   /// Elements the term loops over (edges, hinges, triangles, nodes), for benchmarks.
   virtual std::size_t n_elements() const = 0;
   /// What a clamp at the ghost hinges `geometry` (k_b still 0) adds for this term, method
-  /// (S.16): bending terms return the mirrored ghost hinges with their own k_b and energy;
+  /// (S.28): bending terms return the mirrored ghost hinges with their own k_b and energy;
   /// terms without a bending moment return nullptr (for them a clamp is a pin).
   virtual std::unique_ptr<ForceTerm<Dim>>
   clamp_term(std::span<const GhostHinge<Dim>> /*geometry*/) const {

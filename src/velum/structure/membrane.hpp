@@ -63,7 +63,7 @@ public:
   void pin_patch(const std::string& patch);
   /// Pins a patch's nodes and the next row of nodes (their edge neighbours), so the first
   /// segment (2D) or the first row of cells (3D) stays rigid: the thesis's clamp (ch. 4.1),
-  /// which clamps the beam at half a spacing from the patch (first order; method (S.16)).
+  /// which clamps the beam at half a spacing from the patch (first order; method (S.28)).
   /// Model::clamp_patch clamps at the patch. 3D: the patch must hold >= 2 nodes.
   void pin_two_rows(const std::string& patch);
   void unpin_all();

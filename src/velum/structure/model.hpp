@@ -28,7 +28,7 @@ public:
   /// Adds an already built term (and, if the model has clamps, its ghost hinges there).
   ForceTerm<Dim>& add(std::unique_ptr<ForceTerm<Dim>> term);
 
-  /// Clamps a named patch, method (S.16): pins its nodes and holds the rest tangent there (2D:
+  /// Clamps a named patch, method (S.28): pins its nodes and holds the rest tangent there (2D:
   /// every patch node must end the line) or the rest slope across its boundary edges (3D),
   /// through each bending term's mirrored ghost hinges: the beam or plate clamped at the
   /// patch, second order in the spacing. Terms added later get their ghost hinges too; without

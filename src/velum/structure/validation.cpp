@@ -65,7 +65,7 @@ void run_tip_load(TipLoadRun& run) {
   const int n = run.n_nodes;
   Membrane<2> mem(line_topology(n), line_positions(n, tl_L));
   mem.set_masses({MassDistribution::equal, tl_mass}); // thesis: equal masses
-  mem.pin_two_rows("root");                            // nodes 0 and 1
+  if (run.thesis_clamp) mem.pin_two_rows("root");     // nodes 0 and 1
   Model<2> model(std::move(mem));
   model.add("spring/linear", {{"E", tl_E}, {"h", tl_h}, {"b", tl_b}});
   auto& bend = dynamic_cast<BendAngle&>(model.add(
@@ -73,8 +73,9 @@ void run_tip_load(TipLoadRun& run) {
       {{"E", tl_E},
        {"h", tl_h},
        {"b", tl_b},
-       {"kb_from", std::string("cantilever")},
+       {"kb_from", std::string(run.thesis_clamp ? "cantilever" : "segment")},
        {"energy", std::string(run.energy == BendEnergy::cosine ? "cosine" : "quadratic")}}));
+  if (!run.thesis_clamp) model.clamp_patch("root"); // (S.28)
   const double kb = bend.stiffness().front();
   const double mi = model.membrane().masses()[0];
   model.add("damping/viscous", {{"gamma", 2.0 * std::sqrt(kb * mi)}}); // thesis eq. 4.2
@@ -120,38 +121,58 @@ std::vector<ValidationRow> validate_cantilever_tip_load(bool quick) {
       quick ? std::vector<BendEnergy>{BendEnergy::cosine}
             : std::vector<BendEnergy>{BendEnergy::cosine, BendEnergy::quadratic};
   const double EI = tl_EI(), EA = tl_E * tl_h * tl_b;
+  const std::string src = "extensible elastica (EA = E h b), computed (S.21)";
   std::vector<ValidationRow> rows;
-  auto add_case = [&](int n, double P, BendEnergy en, bool large) {
+  // Returns the relative error of tip y.
+  auto add_case = [&](int n, double P, BendEnergy en, bool large, bool thesis) {
     TipLoadRun r;
     r.n_nodes = n;
     r.P = P;
     r.energy = en;
+    r.thesis_clamp = thesis;
     run_tip_load(r);
     const auto ext = elastica_shooting(P, tl_L, EI, EA);
     const auto inext = elastica_elliptic(P, tl_L, EI);
     const double alpha = P * tl_L * tl_L / EI;
     const double tol = (large ? n >= 64 : n >= 32) ? 0.01 : inf;
-    const std::string tag = fmt::format("n={}, P={:g} N (alpha={:.3g}), {}", n, P, alpha,
-                                        en == BendEnergy::cosine ? "W^F" : "W^L");
+    const std::string tag = fmt::format("n={}, P={:g} N (alpha={:.3g}), {}{}", n, P, alpha,
+                                        en == BendEnergy::cosine ? "W^F" : "W^L",
+                                        thesis ? ", thesis clamp (pin_two_rows, k_b eq. 4.1)" : "");
     const std::string note =
         fmt::format("RK4 dt={:.3g} s, t={:.3g} s{}; vs inextensible elastica: x {:.2e}, y {:.2e}",
                     r.dt, r.t_reached, r.converged ? "" : " NOT CONVERGED",
                     std::abs(r.tip_x - inext.x) / inext.x, std::abs(r.tip_y - inext.y) / -inext.y);
-    const std::string src = "extensible elastica (EA = E h b), computed (S.21)";
     rows.push_back(row(cname, "tip x, " + tag, ext.x, src, r.tip_x, tol, note));
     rows.push_back(row(cname, "tip y, " + tag, ext.y, src, r.tip_y, tol, note));
     if (!r.converged) rows.back().pass = rows[rows.size() - 2].pass = false;
+    return rows.back().error;
   };
+  // The user-level discretisation: clamp (S.28), k_b = EI/ds (S.8b).
   for (auto en : energies)
     for (int n : ns)
-      for (double P : loads) add_case(n, P, en, false);
+      for (double P : loads) add_case(n, P, en, false, false);
   // Large deflection: alpha = P L^2 / EI up to 5 with n >= 64.
   const std::vector<double> alphas =
       quick ? std::vector<double>{5.0} : std::vector<double>{1.0, 2.0, 5.0};
   const std::vector<int> nl = quick ? std::vector<int>{64} : std::vector<int>{64, 128};
   for (auto en : energies)
     for (int n : nl)
-      for (double a : alphas) add_case(n, a * EI / (tl_L * tl_L), en, true);
+      for (double a : alphas) add_case(n, a * EI / (tl_L * tl_L), en, true, false);
+  // The thesis's discretisation (table 4.1): two pinned nodes with k_b of eq. 4.1.
+  const std::vector<int> nt = quick ? std::vector<int>{32} : std::vector<int>{8, 32, 128};
+  for (int n : nt) add_case(n, 3.92, BendEnergy::cosine, false, true);
+  // Observed order of the tip-y error at alpha = 1 (W^F) from three grids.
+  const std::vector<int> no = quick ? std::vector<int>{16, 32} : std::vector<int>{32, 64, 128};
+  std::vector<double> e;
+  const std::size_t keep = rows.size();
+  for (int n : no) e.push_back(add_case(n, EI / (tl_L * tl_L), BendEnergy::cosine, true, false));
+  rows.resize(keep); // only the order row below
+  const double p = std::log2(e[e.size() - 2] / e.back());
+  rows.push_back(make_row(cname,
+                          fmt::format("observed order of the tip-y error, alpha=1, W^F, n={}->{}",
+                                      no[no.size() - 2], no.back()),
+                          2.0, "second order (S.28)", p, 0.2, false,
+                          fmt::format("errors {:.3e} -> {:.3e}", e[e.size() - 2], e.back())));
   return rows;
 }
 
@@ -229,10 +250,10 @@ std::vector<ValidationRow> validate_cantilever_gravity_csm3(bool quick) {
   const double t_end = quick ? 5.0 : 10.0;
   Membrane<2> mem(line_topology(n), line_positions(n, L));
   mem.set_masses({MassDistribution::lumped, 0.0, rho, h, b}); // 7 kg
-  mem.pin_two_rows("root");
   Model<2> model(std::move(mem));
   model.add("spring/linear", {{"E", Ep}, {"h", h}, {"b", b}});
-  model.add("bend/angle", {{"E", Ep}, {"h", h}, {"b", b}, {"kb_from", std::string("cantilever")}});
+  model.add("bend/angle", {{"E", Ep}, {"h", h}, {"b", b}, {"kb_from", std::string("segment")}});
+  model.clamp_patch("root"); // (S.28)
   model.add("load/gravity", {{"g", std::vector<double>{0.0, -g}}});
   const double wmax = max_frequency(model);
   const double dt = 0.5 * 2.0 / wmax;
@@ -249,8 +270,8 @@ std::vector<ValidationRow> validate_cantilever_gravity_csm3(bool quick) {
   const auto ox = analyse(t, ux), oy = analyse(t, uy);
   const std::string src = "Turek & Hron 2006, CSM3 (thesis table 4.3/4.4, Ref 1)";
   const std::string note = fmt::format(
-      "{} nodes, E/(1-nu^2) = {:.4g} Pa, lumped mass {:g} kg, velocity Verlet dt = {:.3g} s, "
-      "{} periods in {:g} s",
+      "{} nodes, clamp (S.28), k_b = EI/ds, E/(1-nu^2) = {:.4g} Pa, lumped mass {:g} kg, "
+      "velocity Verlet dt = {:.3g} s, {} periods in {:g} s",
       n, Ep, rho * h * b * L, dt, oy.periods, t_end);
   const double tol = 0.02;
   return {row(cname, "ux mean [m]", -14.305e-3, src, ox.mean, tol, note),
@@ -401,16 +422,16 @@ void run_plate(PlateRun& run) {
   const double D = E * h * h * h / (12.0 * (1.0 - nu * nu));
   VELUM_CHECK(run.n >= 2, "run_plate: n = {}: expected >= 2 cells per side", run.n);
   double c = run.plate_factor > 0.0 ? run.plate_factor : cantilever_plate_factor(run.four);
-  // (S.15c, d): the first two rows are rigid, as the chain of thesis eq. 4.1, whose k_b is the
-  // segment value EI/ds times (n-1)(2n-1)/(2n^2), n the segments; here the same factor, with the
-  // 4-triangle mesh's centre-node rotations (S.15d).
-  if (run.clamp_correction) c *= plate_clamp_term(run.n, run.four);
+  // (S.15c, d): with two pinned rows the first row is rigid, as the chain of thesis eq. 4.1,
+  // whose k_b is the segment value EI/ds times (n-1)(2n-1)/(2n^2), n the segments; here the same
+  // factor, with the 4-triangle mesh's centre-node rotations (S.15d).
+  if (run.thesis_clamp && run.clamp_correction) c *= plate_clamp_term(run.n, run.four);
   const char* clamp = run.axis == 0 ? "left" : "bottom";
   const char* loaded = run.axis == 0 ? "right" : "top";
   auto pm = plate_mesh(run.n, L, run.four);
   Membrane<3> mem(pm.topo, pm.x);
   mem.set_masses({MassDistribution::lumped, 0.0, rho, h});
-  mem.pin_two_rows(clamp);
+  if (run.thesis_clamp) mem.pin_two_rows(clamp);
   Model<3> model(std::move(mem));
   model.add("spring/linear", {{"E", E}, {"h", h}});
   model.add("bend/dihedral",
@@ -418,7 +439,8 @@ void run_plate(PlateRun& run) {
              {"kb_from", std::string("plate")},
              {"plate_factor", c},
              {"energy", std::string(run.energy == BendEnergy::cosine ? "cosine" : "quadratic")}});
-  const double q = run.alpha * D / (L * L); // line load [N/m]
+  if (!run.thesis_clamp) model.clamp_patch(clamp); // (S.28)
+  const double q = run.alpha * D / (L * L);        // line load [N/m]
   const auto& edge = pm.topo->patch(loaded);
   model.add("load/point",
             {{"force", std::vector<double>{0.0, 0.0, -q * L}}, {"patch", std::string(loaded)}});
@@ -502,29 +524,35 @@ std::vector<ValidationRow> validate_plate_bending_3d(bool quick) {
         s.push_back(run.tip_s);
         const double tol = !quick && n == ns.back() ? 0.03 : inf;
         add(run, fmt::format("{}, n={}, alpha={:g}", var.name, n, alpha), run.tip_z, run.tip_s, tol,
-            fmt::format(
-                "c = {:.4g} x clamp term (S.15d); Newton {} its, {} factorizations, residual "
-                "{:.1e}; tip z from {:.5g} to {:.5g} across the side (twist)",
-                cantilever_plate_factor(var.four), run.newton, run.factorizations, run.residual,
-                run.tip_z_min, run.tip_z_max));
+            fmt::format("clamp (S.28), c = {:.4g}; Newton {} its, {} factorizations, residual "
+                        "{:.1e}; tip z from {:.5g} to {:.5g} across the side (twist)",
+                        cantilever_plate_factor(var.four), run.newton, run.factorizations,
+                        run.residual, run.tip_z_min, run.tip_z_max));
       }
       if (quick) continue;
-      // the error is O(1/n): Richardson from the two finest meshes (n, 2n)
+      // observed order from the three meshes (16, 32, 64) and the extrapolation with it
       const auto k = z.size() - 1;
-      add(last, fmt::format("{}, n->inf (2 f(64) - f(32)), alpha={:g}", var.name, alpha),
-          2.0 * z[k] - z[k - 1], 2.0 * s[k] - s[k - 1], inf,
-          "Richardson extrapolation of the n = 32, 64 values (error O(1/n))");
-      PlateRun plain;
-      plain.n = ns.back();
-      plain.four = var.four;
-      plain.axis = var.axis;
-      plain.alpha = alpha;
-      plain.clamp_correction = false;
-      run_plate(plain);
-      add(plain, fmt::format("{}, n={}, alpha={:g}, no clamp term", var.name, plain.n, alpha),
-          plain.tip_z, plain.tip_s, inf,
-          fmt::format("c = {:.4g} without the clamp term (S.15d)",
-                      cantilever_plate_factor(var.four)));
+      const double p = std::log2(std::abs(z[k - 1] - z[k - 2]) / std::abs(z[k] - z[k - 1]));
+      const double r = std::pow(2.0, p) - 1.0;
+      add(last,
+          fmt::format("{}, n->inf (Richardson, observed order {:.2f}), alpha={:g}", var.name, p,
+                      alpha),
+          z[k] + (z[k] - z[k - 1]) / r, s[k] + (s[k] - s[k - 1]) / r, inf,
+          "extrapolated from n = 16, 32, 64 with their observed order (the free sides limit it, "
+          "method S.28)");
+      PlateRun thesis;
+      thesis.n = ns.back();
+      thesis.four = var.four;
+      thesis.axis = var.axis;
+      thesis.alpha = alpha;
+      thesis.thesis_clamp = true;
+      run_plate(thesis);
+      add(thesis,
+          fmt::format("{}, n={}, alpha={:g}, two pinned rows + clamp term (S.15d)", var.name,
+                      thesis.n, alpha),
+          thesis.tip_z, thesis.tip_s, inf,
+          fmt::format("the thesis's clamp (pin_two_rows), c = {:.4g} x {:.4g}",
+                      cantilever_plate_factor(var.four), plate_clamp_term(thesis.n, var.four)));
     }
   return rows;
 }

@@ -1,5 +1,5 @@
 #pragma once
-/// \file Standalone validations of the structure model (issue 3). Each returns one row per
+/// \file Standalone validations of the structure model. Each returns one row per
 /// checked number; `quick` runs a coarse variant for CI. The `velum validate` command prints
 /// the rows; SOURCE.md in validation/<case>/ lists every reference value and its origin.
 #include "velum/core/validation_row.hpp"
@@ -25,19 +25,25 @@ struct TipLoadRun {
   double dt = 0.0;                        ///< 0: 0.7 * 2.8/omega_max (RK4)
   double t_end = 50.0;                    ///< [s], as the thesis
   double residual_tol = 1e-7;             ///< stop once max|F_static| < tol * P
+  /// The thesis's discretisation: two pinned nodes, k_b of eq. 4.1 (S.8a); else the clamp
+  /// (S.28) with k_b = EI/ds (S.8b).
+  bool thesis_clamp = false;
   // results
   double tip_x = 0.0, tip_y = 0.0, t_reached = 0.0;
   long steps = 0;
   bool converged = false;
 };
-/// Runs the damped dynamic cantilever of thesis ch. 4.1.1 (RK4, clamped first two nodes,
-/// equal masses 23.55 kg / n, k_b eq. 4.1, gamma = 2 sqrt(k_b m_i) eq. 4.2) until steady.
+/// Runs the damped dynamic cantilever of thesis ch. 4.1.1 (RK4, clamp (S.28) with k_b = EI/ds,
+/// or the thesis's two pinned nodes with k_b eq. 4.1; equal masses 23.55 kg / n,
+/// gamma = 2 sqrt(k_b m_i) eq. 4.2) until steady.
 void run_tip_load(TipLoadRun& run);
 
 /// cantilever-tip-load: tip x, y vs the extensible elastica (and the inextensible elastica,
 /// reported) for P in {0.39, 1.96, 3.92, 7.84, 11.76} N, n in {4..128}, both energies, and
-/// alpha = P L^2/EI in {1, 2, 5} for n >= 64. Goal: error < 1% for n >= 32.
-/// quick: n in {8, 32}, P in {0.39, 11.76} N, alpha 5 at n = 64, W^F only.
+/// alpha = P L^2/EI in {1, 2, 5} for n >= 64, clamp (S.28) with k_b = EI/ds; the thesis's
+/// discretisation at P = 3.92 N; the observed order at alpha = 1 (n = 32, 64, 128). Goal: error
+/// < 1% for n >= 32, order 2 +- 0.2. quick: n in {8, 32}, P in {0.39, 11.76} N, alpha 5 at
+/// n = 64, W^F only, the thesis's at n = 32, the order from n = 16, 32.
 std::vector<ValidationRow> validate_cantilever_tip_load(bool quick);
 
 /// cantilever-gravity-csm3: Turek & Hron CSM3 tip displacement mean, amplitude, frequency.
@@ -46,7 +52,7 @@ std::vector<ValidationRow> validate_cantilever_gravity_csm3(bool quick);
 
 /// One static square-plate run of plate-bending-3d: plate L = W = 1 m, E = 1e6 Pa, nu = 0.3,
 /// h = 0.05 m (D = E h^3/(12(1 - nu^2))), n x n squares of 2 triangles (one diagonal) or 4
-/// (centre node), clamped on one side (first two rows of nodes), a uniform line load
+/// (centre node), clamped on one side (S.28; or two pinned rows), a uniform line load
 /// q = alpha D/L^2 on the opposite side; `spring/linear` (Van Gelder, E h) and `bend/dihedral`
 /// with k_b = c D |e|^2/(A1 + A2) (S.15); static equilibrium by Newton (S.27).
 struct PlateRun {
@@ -55,7 +61,8 @@ struct PlateRun {
   int axis = 0;                 ///< 0: clamped at x = 0, loaded at x = L; 1: clamped at y = 0
   double alpha = 0.01;          ///< load parameter q L^2/D
   double plate_factor = 0.0;    ///< c of (S.15); 0: the cantilever-plate value of the mesh
-  bool clamp_correction = true; ///< times the clamp term plate_clamp_term (S.15d)
+  bool thesis_clamp = false;    ///< two pinned rows (pin_two_rows) instead of the clamp (S.28)
+  bool clamp_correction = true; ///< with thesis_clamp: c times the clamp term (S.15d)
   BendEnergy energy = BendEnergy::cosine;
   int increments = 1; ///< load steps (Newton from the previous step's equilibrium)
   // results (tip = mean over the loaded side's nodes)
@@ -77,9 +84,9 @@ double plate_clamp_term(int n, bool four);
 /// plate-bending-3d: square plate clamped on one side, uniform line load on the opposite side;
 /// 2-triangle mesh clamped along x and along y, 4-triangle mesh; k_b of (S.15c). Small load
 /// (alpha = 0.01) vs the beam q L^3/(3 D), large load (alpha = 2) vs the extensible elastica,
-/// n in {16, 32, 64}; goal 3% at n = 64; also reported: the n -> infinity extrapolation and
-/// the calibration without the clamp term. quick: n = 8, 16 (small load), n = 8 (large load),
-/// reported, not gated.
+/// n in {16, 32, 64}, clamp (S.28); goal 3% at n = 64; also reported: the n -> infinity
+/// extrapolation with the observed order, and the thesis's two pinned rows with the clamp term
+/// (S.15d). quick: n = 8, 16 (small load), n = 8 (large load), reported, not gated.
 std::vector<ValidationRow> validate_plate_bending_3d(bool quick);
 
 /// inflated-ring: a closed 2D ring (springs, bending, volume/global = enclosed area, pressure)

@@ -1,4 +1,4 @@
-// The clamp of method (S.16): mirrored ghost hinges hold the tangent (2D) or the slope across
+// The clamp of method (S.28): mirrored ghost hinges hold the tangent (2D) or the slope across
 // the edge (3D) at the patch. Energy-gradient checks of the ghost term, its refusals, and the
 // observed order of the tip deflection of a cantilever beam (against the elastica) and of a
 // plate clamped along one edge (by Richardson), with k_b uncalibrated.

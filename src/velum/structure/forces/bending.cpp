@@ -215,7 +215,7 @@ double BendDihedral::hinge_stiffness(double e2, double A12) const {
 std::unique_ptr<ForceTerm<3>>
 BendDihedral::clamp_term(std::span<const GhostHinge<3>> geometry) const {
   std::vector<GhostHinge<3>> h(geometry.begin(), geometry.end());
-  // the ghost face mirrors the real one: A1 + A2 = 2 A (S.16b)
+  // the ghost face mirrors the real one: A1 + A2 = 2 A (S.28b)
   for (auto& g : h) g.kb = hinge_stiffness(g.length * g.length, 2.0 * g.area);
   return std::make_unique<MirrorClamp<3>>(kind_, std::move(h));
 }

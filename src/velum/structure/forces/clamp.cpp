@@ -18,7 +18,7 @@ MirrorClamp<Dim>::MirrorClamp(BendEnergy kind, std::vector<GhostHinge<Dim>> hing
 
 template <int Dim>
 Vec<Dim> MirrorClamp<Dim>::ghost(const GhostHinge<Dim>& h, std::span<const VecD> x) const {
-  // method (S.16a): X_g = X_p + R (X_q - X_p) (2D), X_g = X_a + R (X_c - X_a) (3D)
+  // method (S.28a): X_g = X_p + R (X_q - X_p) (2D), X_g = X_a + R (X_c - X_a) (3D)
   const VecD& base = x[static_cast<std::size_t>(h.nodes[0])];
   const VecD& free = x[static_cast<std::size_t>(h.nodes[Dim - 1])];
   return base + reflect(free - base, h.m);
@@ -34,14 +34,14 @@ double MirrorClamp<Dim>::energy(std::span<const VecD> x) const {
       theta = law::angle2d(g, x[h.nodes[0]], x[h.nodes[1]]);
     else
       theta = law::dihedral(x[h.nodes[0]], x[h.nodes[1]], x[h.nodes[2]], g).theta;
-    e += 0.5 * law::bend_energy(kind_, h.kb, theta); // (S.16b)
+    e += 0.5 * law::bend_energy(kind_, h.kb, theta); // (S.28b)
   }
   return e;
 }
 
 template <int Dim>
 void MirrorClamp<Dim>::add_forces(std::span<const VecD> x, std::span<VecD> f) const {
-  // (S.16c): the ghost moves with the nodes it mirrors, dX_g = (I - R) dX_base + R dX_free,
+  // (S.28c): the ghost moves with the nodes it mirrors, dX_g = (I - R) dX_base + R dX_free,
   // so its angle gradient is passed to them through R (symmetric).
   for (const auto& h : h_) {
     const VecD g = ghost(h, x);

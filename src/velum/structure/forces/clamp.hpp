@@ -1,6 +1,6 @@
 #pragma once
 /// \file The clamp: mirrored ghost hinges that hold the tangent (2D) or the slope across the
-/// edge (3D) at a clamped patch, method (S.16).
+/// edge (3D) at a clamped patch, method (S.28).
 ///
 /// A clamp pins the patch's nodes and, for every bending term of the model, adds one ghost
 /// hinge per clamped end (2D) or clamped boundary edge (3D). The ghost node is the mirror image
@@ -27,7 +27,7 @@ struct GhostHinge {
   Vec<Dim> m{};
   double length = 0.0; ///< rest length of p-q (2D) or of the edge a-b (3D) [m]
   double area = 0.0;   ///< rest area of the face (a, b, c) (3D) [m^2]
-  double kb = 0.0;     ///< the hinge's k_b [N m] before the factor 1/2 of (S.16b)
+  double kb = 0.0;     ///< the hinge's k_b [N m] before the factor 1/2 of (S.28b)
 };
 
 /// The ghost hinges of a clamp at the node set `patch` (named `name` in messages) of the
