@@ -3,7 +3,10 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DVELUM_WERROR=ON
 DEMO_CASE ?= cases/filament-2d.toml
-DEMO_SET ?= --set run.end_time=12
+# The whole case (t = 30, about 8 s on one core), so that summary.json analyses the limit cycle
+# over the case's summary window t = 15-30. A shorter run needs its window moved too, e.g.
+# DEMO_SET='--set run.end_time=12 --set summary.t_start=8'.
+DEMO_SET ?=
 DEMO_OUT ?= out/demo
 
 .PHONY: deps configure build demo test asan format clean

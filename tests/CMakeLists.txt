@@ -22,3 +22,5 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/CMakeLists.txt)
   add_subdirectory(regression)
 endif()
+# The docs' snippets and commands, run against the built velum (tests/docs/check_docs.py).
+add_subdirectory(docs)
