@@ -248,11 +248,11 @@ bool AdiSolver<Dim>::plan_parts() {
   // In 3D, when a chunk of the plain sweep spans whole rows (chunk_width(n) >= n_0), the threads
   // split the columns instead: the sweep then streams whole rows, and the partitioned one's
   // second pass over the buffer (phase 2) costs more than the data ownership it buys. Measured
-  // (seventh session, 2 threads): the 3D viscous stage 5.6-6.1 ns/cell split by columns against
-  // 6.5-8.2 partitioned (256x128x128 and 256x256x64). In 2D (512^2 to 2048^2) the partitioned
-  // sweep stays faster (4.5-4.7 against 5.6-5.8 ns/cell at 2048^2): there the plain sweep's
-  // chunks are a fraction of a row.
-  // (With at least 4 column chunks per thread, so that splitting the columns keeps all busy.)
+  // (2 threads, docs/method/fluid.md §9): the 3D viscous stage 5.6-6.1 ns/cell split by columns
+  // against 6.5-8.2 partitioned (256x128x128 and 256x256x64). In 2D (512^2 to 2048^2) the
+  // partitioned sweep stays faster (4.5-4.7 against 5.6-5.8 ns/cell at 2048^2): there the plain
+  // sweep's chunks are a fraction of a row. (With at least 4 column chunks per thread, so that
+  // splitting the columns keeps all busy.)
   const bool whole_rows = Dim == 3 && chunk_width(n) >= n_[0] && n_[1] >= 4 * threads;
   if (P < 2 || static_cast<long>(buf_.size()) <= kParallel || whole_rows) {
     parts_.clear();

@@ -189,8 +189,8 @@ void for_box_rows(const Layout<Dim>& L, const Box<Dim>& b, F&& f) {
 /// for_box_rows for stencils that read z-neighbours (3D; 2D is for_box_rows): the rows go
 /// in y-tiles of about `tile_doubles` values per x-y plane, tile by tile, and within a tile
 /// plane by plane, so the planes k-1, k, k+1 of a tile stay in the core's cache while the sweep
-/// moves along z (docs/method/fluid.md §9, eighth session). Each row is still visited once, so
-/// a kernel whose rows are independent gives the same results in any order. The (tile, k)
+/// moves along z (docs/method/fluid.md §9, "Tiled predictor sweep"). Each row is still visited
+/// once, so a kernel whose rows are independent gives the same results in any order. The (tile, k)
 /// pairs are shared out statically in tile-major order, so each thread takes a contiguous run:
 /// mostly whole tiles when there are many tiles, runs of planes within a tile when there are
 /// few.

@@ -15,7 +15,7 @@ namespace {
 
 /// Values per x-y plane tile of the predictor's sweep (for_box_rows_tiled): 15 rows of 256
 /// cells (4096 / the 259-value row stride), so the tiles of the planes k-1..k+1 that the
-/// stencils (F.6) read stay in a core's L2 (docs/method/fluid.md §9, eighth session: -8 to
+/// stencils (F.6) read stay in a core's L2 (docs/method/fluid.md §9, "Tiled predictor sweep": -8 to
 /// -13 % predictor time on 256 x 128 x 128; 2048 and 8192 gain less, and the projection's
 /// pass got 7 % slower tiled, so it is not).
 constexpr std::ptrdiff_t kPredictorTile = 4096;

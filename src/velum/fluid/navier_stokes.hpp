@@ -1,8 +1,8 @@
 #pragma once
 /// \file Incompressible Navier-Stokes on a uniform MAC grid: second-order central differences,
-/// Adams-Bashforth 2 convection, Crank-Nicolson diffusion solved exactly by diagonalisation, and a
-/// pressure-increment projection with the Brown-Cortez-Minion pressure update
-/// (docs/method/fluid.md, equations (F.1)-(F.28)).
+/// Adams-Bashforth 2 convection, Crank-Nicolson diffusion (solved by approximate factorisation,
+/// (F.29), or exactly by diagonalisation), and a pressure-increment projection with the
+/// Brown-Cortez-Minion pressure update (docs/method/fluid.md, equations (F.1)-(F.28)).
 ///
 /// A time step is a sequence of named stages so the immersed-boundary method can act in between:
 ///
@@ -45,9 +45,14 @@ enum class ViscousSolver {
 
 /// Physical and numerical parameters of the fluid solver. Pressure is kinematic (p / rho_f,
 /// [m^2/s^2]) and forces are per unit mass ([m/s^2]), as in thesis eq. (2.44a).
-/// Schema (type, default, unit, range):
+/// Field comments: type, the struct's default, unit, range. The struct's defaults serve programs
+/// that fill FluidParams themselves; a case file's keys, defaults and ranges are declared once in
+/// fluid_schema.cpp (`velum config-doc`), and fluid_params_from_config() sets the fields that
+/// have a key from them.
 struct FluidParams {
-  double nu = 1.0e-6;      ///< kinematic viscosity, double, 1e-6, [m^2/s], >= 0
+  /// kinematic viscosity, double, [m^2/s], > 0; the struct's 1e-6 is water, while a case file
+  /// without fluid.nu gets the schema's default (1e-3, fluid_schema.cpp)
+  double nu = 1.0e-6;
   double density = 1000.0; ///< rho_f, double, 1000, [kg/m^3], > 0; only scales output pressure
   double dt = 0.0;         ///< fixed time step, double, 0, [s], > 0 unless cfl_target > 0
   double cfl_target = 0.0; ///< adaptive dt: target CFL, double, 0 (off), [-], (0, cfl_max]
@@ -63,8 +68,8 @@ struct FluidParams {
   /// one write pass per step), bool, false
   bool store_predictor = false;
   FftOptions fft; ///< FFT planner options (see FftOptions)
-  /// Crank-Nicolson viscous solve: approximately factorised (ADI, delta form, the default since
-  /// the sixth session: faster, same order and steady states) or exact by diagonalisation,
+  /// Crank-Nicolson viscous solve: approximately factorised (ADI, delta form, the default: faster,
+  /// same order and steady states) or exact by diagonalisation,
   /// docs/method/fluid.md (F.29); schema fluid.viscous_solver "adi" | "exact"
   ViscousSolver viscous_solver = ViscousSolver::adi;
   bool self_test = true; ///< run the Poisson self-test at set-up, bool, true
