@@ -21,7 +21,9 @@ The convention (docs/development.md, "Tested docs"):
   printed (for commands that build the project or run for minutes).
 
 Also: docs/case-reference.md must be the output of `velum config-doc`, every cases/*.toml must
-pass `velum check`, and every relative Markdown link must name an existing file.
+pass `velum check`, every relative Markdown link must name an existing file, and every dotted
+case key in a code span of the prose (`fluid.ibm.mdf_iterations`, `--set run.end_time=2`) whose
+first part is a table of the case must be a key or table of the schema.
 A failure names the file and line of the snippet.
 """
 import glob
@@ -269,6 +271,39 @@ class Checker:
                 elif not full.startswith(self.repo + os.sep):
                     self.fail(f"{rel}:{n}", f"link to {target}: outside the repository")
 
+    def schema_paths(self):
+        """Dotted paths (tables and keys, array indices dropped) of `velum config-doc`."""
+        r = self.velum_out([self.velum, "config-doc"], self.work)
+        paths, table = set(), ""
+        for line in r.stdout.splitlines():
+            h = re.match(r"^#+ `\[*([\w.]+)\]*`", line)
+            if h:
+                table = h.group(1)
+                paths.add(table)
+                continue
+            if line.startswith("## (top level)"):
+                table = ""
+                continue
+            k = re.match(r"^\| `(\w+)` \|", line)
+            if k:
+                paths.add(f"{table}.{k.group(1)}" if table else k.group(1))
+        return paths
+
+    def check_keys(self, path, rel, paths):
+        tables = {p for p in paths if "." not in p}
+        text = open(path, encoding="utf-8").read()
+        text = re.sub(r"```.*?```", lambda m: "\n" * m.group(0).count("\n"), text, flags=re.S)
+        ext = re.compile(r"\.(json|csv|toml|md|vtu|vti|vtk|pvd|hpp|cpp|py|sh|png|txt)$")
+        for n, line in enumerate(text.split("\n"), start=1):
+            for span in re.findall(r"`([^`]+)`", line):
+                key = re.sub(r"^--set\s+", "", span.strip()).split("=", 1)[0].strip()
+                key = re.sub(r"\[\d+\]", "", key)
+                if not re.fullmatch(r"[a-z_]+(\.[A-Za-z_][\w]*)+", key) or ext.search(key):
+                    continue
+                if key.split(".")[0] in tables and key not in paths:
+                    self.fail(f"{rel}:{n}", f"`{span}`: the case schema has no key {key} "
+                                            "(velum config-doc lists them)")
+
     def check_generated(self):
         r = self.velum_out([self.velum, "config-doc"], self.work)
         ref = os.path.join(self.repo, "docs", "case-reference.md")
@@ -293,10 +328,12 @@ def main():
     t0 = time.monotonic()
     files = [os.path.join(repo, "README.md")] + sorted(
         glob.glob(os.path.join(repo, "docs", "**", "*.md"), recursive=True))
-    n_blocks = 0
+    n_blocks, paths = 0, c.schema_paths()
     for path in files:
         rel = os.path.relpath(path, repo)
         c.check_links(path, rel)
+        if not rel.startswith("docs/case-reference"):
+            c.check_keys(path, rel, paths)
         for b in blocks(path, rel):
             n_blocks += 1
             c.check_block(b)
