@@ -21,7 +21,7 @@ The convention (docs/development.md, "Tested docs"):
   printed (for commands that build the project or run for minutes).
 
 Also: docs/case-reference.md must be the output of `velum config-doc`, every cases/*.toml must
-pass `velum check`, every relative Markdown link must name an existing file, and every dotted
+pass `velum check` and be listed in the table of cases of docs/user-guide.md, every relative Markdown link must name an existing file, and every dotted
 case key in a code span of the prose (`fluid.ibm.mdf_iterations`, `--set run.end_time=2`) whose
 first part is a table of the case must be a key or table of the schema.
 A failure names the file and line of the snippet.
@@ -310,7 +310,11 @@ class Checker:
         if r.returncode != 0 or not os.path.isfile(ref) or open(ref, encoding="utf-8").read() != r.stdout:
             self.fail("docs/case-reference.md:1", "is not the output of `velum config-doc`: "
                       "regenerate it with build/velum config-doc > docs/case-reference.md")
+        guide = open(os.path.join(self.repo, "docs", "user-guide.md"), encoding="utf-8").read()
         for case in sorted(glob.glob(os.path.join(self.repo, "cases", "*.toml"))):
+            name = "cases/" + os.path.basename(case)
+            if f"| `{name}` |" not in guide:
+                self.fail("docs/user-guide.md:1", f"the table of cases does not list {name}")
             r = self.velum_out([self.velum, "check", case], self.work)
             self.ran += 1
             if r.returncode != 0:
