@@ -1,5 +1,5 @@
 // Whole fluid steps and the STREAM triad in one binary, so the ratio to the memory-bandwidth floor
-// is measured on the same machine in the same run (issue 4, Performance).
+// is measured on the same machine in the same run (docs/method/fluid.md, Performance).
 //
 //   build/bench/bench_fluid_step [--benchmark_filter=...]
 //
@@ -7,8 +7,8 @@
 // bytes_per_cell = the step's memory-traffic model (see traffic_model()); floor_ns = that model
 // at the measured triad bandwidth of the same thread count; ratio = ns_per_cell / floor_ns.
 // fft_ns = the step's FFTW transforms timed alone (same plans, buffers, threads); floor_fft_ns =
-// fft_ns + the traffic model less its FFT passes at triad bandwidth (the issue's "triad plus the
-// FFTW transforms"); ratio_fft = ns_per_cell / floor_fft_ns. Per stage (predict, viscous,
+// fft_ns + the traffic model less its FFT passes at triad bandwidth ("triad plus the FFTW
+// transforms"); ratio_fft = ns_per_cell / floor_fft_ns. Per stage (predict, viscous,
 // project, finish): <stage>_ns and <stage>_ratio = <stage>_ns / (the stage's share of the
 // traffic model at triad bandwidth, its FFT passes replaced by its measured transforms).
 // Stage shares are printed after each step benchmark.
@@ -167,7 +167,7 @@ void run_step(benchmark::State& state, const std::array<int, Dim>& n) {
   if (const char* w = std::getenv("VELUM_BENCH_WISDOM")) p.fft.wisdom_file = w;
   p.fft.threads = threads;
   p.fft.fft_thomas = !transforms_only;
-  // Explicit both ways: the default is adi since the sixth session.
+  // Explicit both ways (the default is adi).
   p.viscous_solver = adi ? ViscousSolver::adi : ViscousSolver::exact;
   NavierStokes<Dim> ns(g, p);
   ns.set_initial([](const Vec<Dim>& x) {
@@ -208,7 +208,7 @@ void run_step(benchmark::State& state, const std::array<int, Dim>& n) {
   state.counters["cpu_ns_per_cell"] = cpu_ns_cell; // summed over threads
   const double bytes = 8.0 * traffic_model<Dim>(adi);
   state.counters["bytes_per_cell"] = bytes;
-  // The floor with transforms (issue 4: "triad bandwidth ... plus the FFTW transforms"): the
+  // The floor with transforms (triad bandwidth plus the FFTW transforms): the
   // step's FFTs timed alone on the solvers' own plans and buffers (the median of 7 round trips
   // each), plus the rest of the traffic model at triad bandwidth.
   double fft_seconds = 0.0, fft_pressure_seconds = 0.0;

@@ -1,5 +1,5 @@
 #pragma once
-/// \file ForceTerm<Dim>: one energy term of the spring-network model (design.md, Structure).
+/// \file ForceTerm<Dim>: one energy term of the spring-network model (docs/architecture.md).
 ///
 /// A term sees node positions (and, for dissipative terms, velocities) and its own parameters,
 /// nothing else. Conservative terms have an energy E(x) and add F = -dE/dx; every force formula

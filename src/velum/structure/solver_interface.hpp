@@ -44,7 +44,7 @@ public:
   /// Marker velocities, averaged from the cell's nodes.
   void marker_velocities(std::span<VecD> out) const;
   /// Edge lengths (2D) / triangle areas (3D) [m or m^2]; the Lagrangian volume of a marker is
-  /// h * measure (design.md), h the grid spacing.
+  /// h * measure (method structure.md (S.26)), h the grid spacing.
   void marker_measures(std::span<double> out) const;
   /// Unit normals: 2D (t_y, -t_x) for the edge tangent t (outward on a counter-clockwise loop),
   /// 3D (x1-x0)x(x2-x0)/|..| (outward on an outward-oriented closed surface).
@@ -54,7 +54,7 @@ public:
   /// previous ones and act until set again.
   void set_marker_forces(std::span<const VecD> forces);
   /// Convenience for immersed-boundary codes: forces on the structure from the IBM forcing
-  /// F_l (per unit mass, on the fluid) as -rho_f F_l h measure_l (thesis eq. 3.24, design.md).
+  /// F_l (per unit mass, on the fluid) as -rho_f F_l h measure_l (thesis eq. 3.24, method (S.26)).
   void set_marker_forces_from_ibm(std::span<const VecD> F_l, double rho_f, double h);
   void clear_marker_forces();
 
