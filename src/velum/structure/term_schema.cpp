@@ -1,5 +1,9 @@
 #include "velum/structure/term_schema.hpp"
 
+#include "velum/core/error.hpp"
+
+#include <map>
+
 namespace velum::structure {
 
 config::Section force_schema() {
@@ -120,6 +124,22 @@ ParamTable to_param_table(const config::Node& force) {
     }
   }
   return t;
+}
+
+const std::vector<std::string>& style_keys(std::string_view style) {
+  static const auto all = [] {
+    std::map<std::string, std::vector<std::string>, std::less<>> m;
+    const auto schema = force_schema();
+    for (const auto& name : schema.style_names()) {
+      auto& keys = m[name];
+      for (const auto& k : schema.find_style(name)->keys())
+        if (k.name() != "style") keys.push_back(k.name());
+    }
+    return m;
+  }();
+  const auto it = all.find(style);
+  VELUM_CHECK(it != all.end(), "style_keys: '{}' is not a style of the force schema", style);
+  return it->second;
 }
 
 } // namespace velum::structure

@@ -6,11 +6,19 @@
 #include "velum/config/schema.hpp"
 #include "velum/structure/param_table.hpp"
 
+#include <string>
+#include <string_view>
+#include <vector>
+
 namespace velum::structure {
 
 /// The polymorphic `[[membrane.force]]` table: discriminator `style`, one style per term of
 /// either dimension (a style of the other dimension is rejected when the term is built).
 config::Section force_schema();
+
+/// The keys of one style of force_schema() (every key but `style`), the list the term's
+/// Params::from accepts: the schema is the one declaration of a term's keys.
+const std::vector<std::string>& style_keys(std::string_view style);
 
 /// The ParamTable of a validated force table (every key but `style`); `context` is the table's
 /// origin, so the term's own checks name the file and line.

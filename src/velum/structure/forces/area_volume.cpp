@@ -2,6 +2,7 @@
 
 #include "velum/core/error.hpp"
 #include "velum/structure/laws.hpp"
+#include "velum/structure/term_schema.hpp"
 
 namespace velum::structure {
 
@@ -74,8 +75,7 @@ void require_closed(const Membrane<Dim>& m, const char* style) {
 // ---------------------------------------------------------------- area/local
 
 const std::vector<std::string>& AreaLocalParams::keys() {
-  static const std::vector<std::string> k{"ka"};
-  return k;
+  return style_keys("area/local");
 }
 AreaLocalParams AreaLocalParams::from(const ParamTable& t) {
   t.check_known("area/local", keys());
@@ -117,8 +117,7 @@ void AreaLocal::add_forces(std::span<const Vec3> x, std::span<Vec3> f) const {
 // ---------------------------------------------------------------- area/global
 
 const std::vector<std::string>& AreaGlobalParams::keys() {
-  static const std::vector<std::string> k{"kA", "A0"};
-  return k;
+  return style_keys("area/global");
 }
 AreaGlobalParams AreaGlobalParams::from(const ParamTable& t) {
   t.check_known("area/global", keys());
@@ -155,8 +154,7 @@ void AreaGlobal<Dim>::add_forces(std::span<const VecD> x, std::span<VecD> f) con
 // ---------------------------------------------------------------- volume/global
 
 const std::vector<std::string>& VolumeGlobalParams::keys() {
-  static const std::vector<std::string> k{"kV", "V0"};
-  return k;
+  return style_keys("volume/global");
 }
 VolumeGlobalParams VolumeGlobalParams::from(const ParamTable& t) {
   t.check_known("volume/global", keys());
@@ -199,8 +197,7 @@ void VolumeGlobal<Dim>::add_forces(std::span<const VecD> x, std::span<VecD> f) c
 // ---------------------------------------------------------------- load/pressure
 
 const std::vector<std::string>& PressureParams::keys() {
-  static const std::vector<std::string> k{"p", "b"};
-  return k;
+  return style_keys("load/pressure");
 }
 PressureParams PressureParams::from(const ParamTable& t) {
   t.check_known("load/pressure", keys());

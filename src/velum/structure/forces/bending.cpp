@@ -3,6 +3,7 @@
 #include "velum/core/error.hpp"
 #include "velum/structure/forces/clamp.hpp"
 #include "velum/structure/laws.hpp"
+#include "velum/structure/term_schema.hpp"
 
 #include <cmath>
 
@@ -22,9 +23,7 @@ BendEnergy parse_energy(const ParamTable& t, const std::string& style) {
 // ---------------------------------------------------------------- bend/angle (2D)
 
 const std::vector<std::string>& BendAngleParams::keys() {
-  static const std::vector<std::string> k{"energy", "kb", "EI",      "E",
-                                          "h",      "b",  "kb_from", "straight"};
-  return k;
+  return style_keys("bend/angle");
 }
 
 double BendAngleParams::bending_stiffness() const {
@@ -141,8 +140,7 @@ void BendAngle::add_forces(std::span<const Vec2> x, std::span<Vec2> f) const {
 // ---------------------------------------------------------------- bend/dihedral (3D)
 
 const std::vector<std::string>& BendDihedralParams::keys() {
-  static const std::vector<std::string> k{"energy", "kb", "B", "kb_from", "plate_factor", "flat"};
-  return k;
+  return style_keys("bend/dihedral");
 }
 
 BendDihedralParams BendDihedralParams::from(const ParamTable& t) {

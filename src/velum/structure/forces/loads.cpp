@@ -2,6 +2,7 @@
 
 #include "velum/core/error.hpp"
 #include "velum/structure/parallel.hpp"
+#include "velum/structure/term_schema.hpp"
 
 namespace velum::structure {
 
@@ -20,8 +21,7 @@ Vec<Dim> to_vec(const std::vector<double>& v, const char* style, const char* key
 // ---------------------------------------------------------------- load/gravity
 
 const std::vector<std::string>& GravityParams::keys() {
-  static const std::vector<std::string> k{"g"};
-  return k;
+  return style_keys("load/gravity");
 }
 GravityParams GravityParams::from(const ParamTable& t) {
   t.check_known("load/gravity", keys());
@@ -50,8 +50,7 @@ void Gravity<Dim>::add_forces(std::span<const VecD>, std::span<VecD> f) const {
 // ---------------------------------------------------------------- load/point
 
 const std::vector<std::string>& PointLoadParams::keys() {
-  static const std::vector<std::string> k{"force", "node", "patch"};
-  return k;
+  return style_keys("load/point");
 }
 PointLoadParams PointLoadParams::from(const ParamTable& t) {
   t.check_known("load/point", keys());
@@ -99,8 +98,7 @@ void PointLoad<Dim>::add_forces(std::span<const VecD>, std::span<VecD> f) const 
 // ---------------------------------------------------------------- damping/viscous
 
 const std::vector<std::string>& ViscousDampingParams::keys() {
-  static const std::vector<std::string> k{"gamma"};
-  return k;
+  return style_keys("damping/viscous");
 }
 ViscousDampingParams ViscousDampingParams::from(const ParamTable& t) {
   t.check_known("damping/viscous", keys());

@@ -2,12 +2,12 @@
 
 #include "velum/core/error.hpp"
 #include "velum/structure/laws.hpp"
+#include "velum/structure/term_schema.hpp"
 
 namespace velum::structure {
 
 const std::vector<std::string>& SpringLinearParams::keys() {
-  static const std::vector<std::string> k{"k", "E", "h", "b", "nu"};
-  return k;
+  return style_keys("spring/linear");
 }
 
 SpringLinearParams SpringLinearParams::from(const ParamTable& t) {
