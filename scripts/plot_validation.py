@@ -1,7 +1,10 @@
 #!/usr/bin/python3
-"""Plots a `velum validate` report: one PNG per case with each check's error against its
-tolerance (log scale), pass in green, fail in red; reference-only rows (infinite tolerance) in
-grey. Usage: plot_validation.py REPORT.md OUTDIR [CASE ...]   (written by `velum validate`)."""
+"""Plots the rows of a `velum validate` run: one PNG per case with each checked row's error
+against its tolerance (log scale), pass in green, fail in red; bounds (at-least / at-most) as
+the margin to the bound; reported rows in grey, labelled "reported" (no verdict).
+Usage: plot_validation.py DIR quick|full [CASE ...]   (written by `velum validate`; reads
+DIR/<case>[-quick]-rows.csv and writes DIR/<case>[-quick]-checks.png)."""
+import csv
 import math
 import os
 import sys
@@ -12,20 +15,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def rows(report):
-    inside = False
-    for line in open(report, encoding="utf-8"):
-        if "velum validate: begin" in line:
-            inside = True
-        elif "velum validate: end" in line:
-            inside = False
-        elif inside and line.startswith("| ") and not line.startswith("| case |") \
-                and not line.startswith("|---"):
-            cells = [c.strip() for c in line.strip().strip("|").split("|")]
-            if len(cells) == 8:
-                yield cells
-
-
 def number(text):
     try:
         return float(text)
@@ -33,38 +22,62 @@ def number(text):
         return math.nan
 
 
+def plot(path, png, title):
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return
+    fig, ax = plt.subplots(figsize=(9, 0.45 * len(rows) + 1.2))
+    labels = []
+    for k, r in enumerate(rows):
+        kind, verdict = r["kind"], r["verdict"]
+        ref, val, err, tol = (number(r[c]) for c in ("reference", "value", "error", "tolerance"))
+        label = r["quantity"]
+        if kind in ("at-least", "at-most"):
+            # Distance to the bound in decades; the bound is the black tick at 1.
+            bar = val / ref if kind == "at-least" else (ref / val if val > 0 else 1e16)
+            bar = bar if ref != 0 else 1.0
+            tick = 1.0
+            label += f" ({'≥' if kind == 'at-least' else '≤'} {ref:.3g})"
+        else:
+            bar, tick = err, tol
+        bar = max(bar, 1e-16) if math.isfinite(bar) else math.nan
+        color = {"pass": "tab:green", "FAIL": "tab:red"}.get(verdict, "grey")
+        ax.barh(k, bar, color=color)
+        if verdict == "reported":
+            label += " [reported]"
+        elif math.isfinite(tick) and tick > 0:
+            ax.plot([tick, tick], [k - 0.4, k + 0.4], color="black", lw=2)
+        labels.append(label)
+    ax.set_yticks(range(len(rows)))
+    ax.set_yticklabels(labels, fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xscale("log")
+    ax.set_xlabel("error (bar) and tolerance (black tick); bounds: value/bound ratio vs 1; "
+                  "grey: reported, no verdict", fontsize=7)
+    ax.set_title(title)
+    ax.grid(True, axis="x", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png, dpi=90)
+    plt.close(fig)
+    print(f"wrote {png}")
+
+
 def main():
-    if len(sys.argv) < 3:
+    if len(sys.argv) < 3 or sys.argv[2] not in ("quick", "full"):
         print(__doc__)
         return 2
-    report, outdir, wanted = sys.argv[1], sys.argv[2], set(sys.argv[3:])
-    cases = {}
-    for case, quantity, _ref, _src, _val, err, tol, result in rows(report):
-        if wanted and case not in wanted:
-            continue
-        cases.setdefault(case, []).append((quantity, number(err), number(tol), "pass" in result))
-    os.makedirs(outdir, exist_ok=True)
-    quick = "quick" in os.path.basename(report)
-    for case, checks in cases.items():
-        fig, ax = plt.subplots(figsize=(9, 0.45 * len(checks) + 1.2))
-        for k, (q, err, tol, ok) in enumerate(checks):
-            e = max(err, 1e-16) if math.isfinite(err) else math.nan
-            color = "grey" if not math.isfinite(tol) else ("tab:green" if ok else "tab:red")
-            ax.barh(k, e, color=color)
-            if math.isfinite(tol) and tol > 0:
-                ax.plot([tol, tol], [k - 0.4, k + 0.4], color="black", lw=2)
-        ax.set_yticks(range(len(checks)))
-        ax.set_yticklabels([c[0] for c in checks], fontsize=7)
-        ax.invert_yaxis()
-        ax.set_xscale("log")
-        ax.set_xlabel("error (bar) and tolerance (black tick); grey: reported, not checked")
-        ax.set_title(f"{case}{' (quick)' if quick else ''}")
-        ax.grid(True, axis="x", alpha=0.3)
-        fig.tight_layout()
-        name = os.path.join(outdir, f"{case}{'-quick' if quick else ''}-checks.png")
-        fig.savefig(name, dpi=90)
-        plt.close(fig)
-        print(f"wrote {name}")
+    folder, quick, wanted = sys.argv[1], sys.argv[2] == "quick", sys.argv[3:]
+    suffix = "-quick" if quick else ""
+    if not wanted:
+        end = f"{suffix}-rows.csv"
+        wanted = sorted(n[: -len(end)] for n in os.listdir(folder)
+                        if n.endswith(end) and (quick or not n.endswith("-quick-rows.csv")))
+    for case in wanted:
+        path = os.path.join(folder, f"{case}{suffix}-rows.csv")
+        if os.path.exists(path):
+            plot(path, os.path.join(folder, f"{case}{suffix}-checks.png"),
+                 f"{case}{' (quick)' if quick else ''}")
     return 0
 
 

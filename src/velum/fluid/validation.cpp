@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <numbers>
 
 namespace velum::fluid::validation {
@@ -64,15 +65,11 @@ double rms_pressure_error(const NavierStokes<Dim>& ns,
 
 ValidationRow min_row(const std::string& c, const std::string& q, double required,
                       const std::string& src, double value) {
-  ValidationRow r{c, q, required, src, value, std::max(0.0, required - value), 0.0, false, {}};
-  r.pass = value >= required;
-  return r;
+  return check_at_least(c, q, required, src, value);
 }
 ValidationRow max_row(const std::string& c, const std::string& q, double limit,
                       const std::string& src, double value) {
-  ValidationRow r{c, q, 0.0, src, value, value, limit, false, {}};
-  r.pass = std::isfinite(value) && value <= limit;
-  return r;
+  return check_at_most(c, q, limit, src, value);
 }
 
 } // namespace
@@ -144,8 +141,8 @@ constexpr const char* kTgSource =
 constexpr const char* kAbcSource =
     "Arnold-Beltrami-Childress flow: Dombre et al., J. Fluid Mech. 167 "
     "(1986) 353; exact NS solution decaying as exp(-nu t)";
-constexpr const char* kOrder = "second order: ratio >= 3.5 per halving (issue 4)";
-constexpr double kDivLimit = 1e-12; // issue 4: max|div u| h / U after every projection
+constexpr const char* kOrder = "second order: ratio >= 3.5 per halving";
+constexpr double kDivLimit = 1e-12; // max|div u| h / U after every projection: round-off
 
 template <class Run>
 void convergence_rows(std::vector<ValidationRow>& rows, const std::string& name,
@@ -168,8 +165,8 @@ void convergence_rows(std::vector<ValidationRow>& rows, const std::string& name,
       rows.push_back(min_row(name, fmt::format("L2(p) ratio, {} {}", what, step), 3.5,
                              std::string(kOrder) + "; " + src, e[i].l2_p / e[i + 1].l2_p));
   }
-  rows.push_back(max_row(name, fmt::format("max |div u| h/U, {}", what), kDivLimit,
-                         "round-off (issue 4)", div));
+  rows.push_back(
+      max_row(name, fmt::format("max |div u| h/U, {}", what), kDivLimit, "round-off", div));
 }
 
 } // namespace
@@ -313,18 +310,10 @@ void poiseuille_body_force(std::vector<ValidationRow>& rows, int ny,
   const char* src = "exact steady solution of the discrete equations (F.28)";
   rows.push_back(max_row(name, "max|u - u_exact|/U, " + tag, 1e-10, src, err / umax));
   rows.push_back(max_row(name, "max|cross-flow|/U, " + tag, 1e-10, src, cross / umax));
-  ValidationRow r{name,
-                  "mean(u - parabola) (wall offset a h^2/4), " + tag,
-                  a * h * h / 4,
-                  "(F.28): O(h^2) wall-ghost offset",
-                  offset,
-                  std::abs(offset - a * h * h / 4),
-                  1e-10,
-                  false,
-                  {}};
-  r.pass = r.error <= r.tolerance;
-  rows.push_back(r);
-  rows.push_back(max_row(name, "max |div u| h/U, " + tag, kDivLimit, "round-off (issue 4)", div));
+  rows.push_back(max_row(name, "|mean(u - parabola) - a h^2/4| (wall-ghost offset), " + tag, 1e-10,
+                         "(F.28): the O(h^2) wall-ghost offset a h^2/4",
+                         std::abs(offset - a * h * h / 4)));
+  rows.push_back(max_row(name, "max |div u| h/U, " + tag, kDivLimit, "round-off", div));
 }
 
 /// The same channel fed by the discrete steady profile at x = 0 with a convective outflow at
@@ -367,7 +356,7 @@ void poiseuille_inflow_outflow(std::vector<ValidationRow>& rows, int ny,
   rows.push_back(max_row(name, "max|u - u_exact|/U, " + tag, 1e-10, src, err / umax));
   rows.push_back(max_row(name, "max|v|/U, " + tag, 1e-10, src, cross / umax));
   rows.push_back(max_row(name, "max|dp/dx + g|/g, " + tag, 1e-10, src, gerr / g));
-  rows.push_back(max_row(name, "max |div u| h/U, " + tag, kDivLimit, "round-off (issue 4)", div));
+  rows.push_back(max_row(name, "max |div u| h/U, " + tag, kDivLimit, "round-off", div));
 }
 
 /// A uniform stream enters at x-, leaves at x+, sides periodic (or slip); it must stay uniform.
@@ -408,8 +397,7 @@ void free_stream_case(std::vector<ValidationRow>& rows, int n, bool slip_sides) 
       fmt::format("{}D, {} sides, {} steps", Dim, slip_sides ? "slip" : "periodic", 50);
   rows.push_back(max_row("free-stream", "max|u - U|/|U|, " + tag, 1e-12,
                          "uniform flow is an exact solution", dev / norm(U)));
-  rows.push_back(
-      max_row("free-stream", "max |div u| h/U, " + tag, kDivLimit, "round-off (issue 4)", div));
+  rows.push_back(max_row("free-stream", "max |div u| h/U, " + tag, kDivLimit, "round-off", div));
 }
 
 } // namespace
@@ -549,26 +537,39 @@ std::vector<ValidationRow> lid_driven_cavity(double re, int n, double tolerance)
   }
   const std::string name = "lid-driven-cavity";
   const std::string tag = fmt::format("Re={:g}, {}^2", re, n);
+  // A deviation row: checked against `tolerance` (in lid speeds), or reported when it is +inf
+  // (the quick variant, which `velum validate --quick` compares with its recorded value).
+  auto deviation = [&](const std::string& q, const std::string& src, double value) {
+    return std::isinf(tolerance) ? report_row(name, q, 0.0, src, value, false)
+                                 : max_row(name, q, tolerance, src, value);
+  };
   const char* src = "Ghia, Ghia & Shin, J. Comput. Phys. 48 (1982) 387, Tables I-II";
   std::vector<ValidationRow> rows;
-  rows.push_back(max_row(name,
-                         fmt::format("max|u - u_Ghia|/U_lid on x=0.5 (y={:.4f}), {}", du.at, tag),
-                         tolerance, src, du.max / lid));
-  rows.push_back(max_row(name,
-                         fmt::format("max|v - v_Ghia|/U_lid on y=0.5 (x={:.4f}), {}", dv.at, tag),
-                         tolerance, src, dv.max / lid));
-  if (high) {
+  const std::string qu = fmt::format("max|u - u_Ghia|/U_lid on x=0.5 (y={:.4f}), {}", du.at, tag);
+  const std::string qv = fmt::format("max|v - v_Ghia|/U_lid on y=0.5 (x={:.4f}), {}", dv.at, tag);
+  if (!high) {
+    rows.push_back(deviation(qu, src, du.max / lid));
+    rows.push_back(deviation(qv, src, dv.max / lid));
+  } else {
+    // Re = 1000: Botella & Peyret's converged spectral solution is the checked reference; Ghia's
+    // 129^2 table is itself up to 1.85 % of U_lid off it in the right-wall layer (SOURCE.md), so
+    // a solution converging to the true one cannot meet 1 % there: reported beside it.
     const char* bp = "Botella & Peyret, Comput. Fluids 27 (1998) 421, Tables 9-10";
-    rows.push_back(max_row(name, fmt::format("max|u - u_B&P|/U_lid (y={:.4f}), {}", du_bp.at, tag),
-                           tolerance, bp, du_bp.max / lid));
-    rows.push_back(max_row(name, fmt::format("max|v - v_B&P|/U_lid (x={:.4f}), {}", dv_bp.at, tag),
-                           tolerance, bp, dv_bp.max / lid));
+    rows.push_back(deviation(fmt::format("max|u - u_B&P|/U_lid (y={:.4f}), {}", du_bp.at, tag), bp,
+                             du_bp.max / lid));
+    rows.push_back(deviation(fmt::format("max|v - v_B&P|/U_lid (x={:.4f}), {}", dv_bp.at, tag), bp,
+                             dv_bp.max / lid));
+    const std::string why = std::string(src) +
+                            "; reported: the table is up to 1.85 % of U_lid off Botella & "
+                            "Peyret at x = 0.9453 (under-resolved wall layer, SOURCE.md)";
+    rows.push_back(report_row(name, qu, 0.0, why, du.max / lid, false));
+    rows.push_back(report_row(name, qv, 0.0, why, dv.max / lid, false));
   }
   rows.push_back(
       max_row(name, "steady: max|u^{n+1}-u^n|/dt, " + tag, 1e-5, "steady-state check", residual));
   rows.push_back(max_row(name, "steady: max|du/dt| over the last time unit, " + tag, 1e-5,
                          "steady-state check", change));
-  rows.push_back(max_row(name, "max |div u| h/U, " + tag, kDivLimit, "round-off (issue 4)", div));
+  rows.push_back(max_row(name, "max |div u| h/U, " + tag, kDivLimit, "round-off", div));
   return rows;
 }
 
@@ -582,7 +583,9 @@ std::vector<ValidationRow> run_case(const std::string& name, bool quick) {
   if (name == "poiseuille") return poiseuille(quick);
   if (name == "free-stream") return free_stream(quick);
   if (name == "lid-driven-cavity") {
-    if (quick) return lid_driven_cavity(100.0, 32, 0.02);
+    // Quick: Re = 100 on 32^2, its deviations reported (velum validate --quick compares them
+    // with their recorded values; the fluid unit test holds them to 2 % of U_lid).
+    if (quick) return lid_driven_cavity(100.0, 32, std::numeric_limits<double>::infinity());
     auto rows = lid_driven_cavity(100.0, 128, 0.01);
     auto more = lid_driven_cavity(1000.0, 256, 0.01);
     rows.insert(rows.end(), more.begin(), more.end());
@@ -592,16 +595,6 @@ std::vector<ValidationRow> run_case(const std::string& name, bool quick) {
   throw Error(fmt::format("unknown fluid validation case '{}'{}; known cases: {}", name,
                           hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
                           join(case_names())));
-}
-
-std::string format_rows(const std::vector<ValidationRow>& rows) {
-  std::string out = fmt::format("{:<20} {:<40} {:>12} {:>12} {:>10} {:>10} {}\n", "case",
-                                "quantity", "reference", "value", "error", "tolerance", "pass");
-  for (const auto& r : rows)
-    out +=
-        fmt::format("{:<20} {:<40} {:>12.5g} {:>12.5g} {:>10.3g} {:>10.3g} {}\n", r.case_name,
-                    r.quantity, r.reference, r.value, r.error, r.tolerance, r.pass ? "yes" : "NO");
-  return out;
 }
 
 } // namespace velum::fluid::validation

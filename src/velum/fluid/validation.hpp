@@ -8,8 +8,8 @@
 
 namespace velum::fluid::validation {
 
-/// One compared quantity: |value - reference| = error, pass = error <= tolerance (or, for
-/// convergence rates, value >= reference; see `quantity`).
+/// One compared quantity (core/validation_row.hpp): convergence ratios are at-least rows,
+/// round-off and exact-solution errors at-most rows.
 using ValidationRow = velum::ValidationRow; // core/validation_row.hpp
 
 /// Errors of one Taylor-Green run against the exact solution.
@@ -46,7 +46,9 @@ std::vector<ValidationRow> poiseuille(bool quick);
 std::vector<ValidationRow> free_stream(bool quick);
 
 /// Lid-driven cavity at Reynolds number re (100 or 1000) on n^2 cells, run to a steady state and
-/// compared with Ghia, Ghia & Shin (1982) Tables I and II; tolerance in units of the lid speed.
+/// compared at the 17 + 17 centreline points with Ghia, Ghia & Shin (1982) Tables I and II
+/// (Re = 100) or Botella & Peyret (1998) Tables 9 and 10 (Re = 1000, Ghia's deviation reported
+/// beside it); `tolerance` in units of the lid speed, +inf: the deviations are reported.
 std::vector<ValidationRow> lid_driven_cavity(double re, int n, double tolerance);
 
 /// The case names, as folders under validation/: taylor-green-2d, taylor-green-3d, poiseuille,
@@ -59,6 +61,6 @@ std::vector<std::string> case_names();
 std::vector<ValidationRow> run_case(const std::string& name, bool quick);
 
 /// Prints rows as an aligned table (for logs and the CLI).
-std::string format_rows(const std::vector<ValidationRow>& rows);
+using velum::format_rows;
 
 } // namespace velum::fluid::validation

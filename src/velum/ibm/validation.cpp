@@ -19,12 +19,18 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// A checked absolute row (the full variants: the published band's centre ± its half-width).
 ValidationRow row(const std::string& case_name, const std::string& quantity, double reference,
                   const std::string& source, double value, double tolerance) {
-  ValidationRow r{case_name, quantity, reference, source, value, 0.0, tolerance, false, {}};
-  r.error = std::abs(value - reference);
-  r.pass = std::isfinite(value) && r.error <= tolerance;
-  return r;
+  return check_within(case_name, quantity, reference, source, value, tolerance, false);
+}
+
+// The quick variants' comparisons with the literature: reported (coarse grids and small boxes
+// are far from the published values); `velum validate --quick` checks them against their
+// recorded values.
+ValidationRow coarse(const std::string& case_name, const std::string& quantity, double reference,
+                     const std::string& source, double value) {
+  return report_row(case_name, quantity, reference, source, value, false);
 }
 
 // Inflow at x−, outflow at x+, slip or periodic on the other faces; D = 1, U = 1.
@@ -183,17 +189,6 @@ double mean_after(const std::vector<double>& t, const std::vector<double>& v, do
 }
 
 } // namespace
-
-std::string format_rows(const std::vector<ValidationRow>& rows) {
-  std::string out =
-      fmt::format("{:<22} {:<44} {:>10} {:>10} {:>9} {:>9} {:<5} {}\n", "case", "quantity",
-                  "reference", "value", "error", "tolerance", "pass", "source");
-  for (const auto& r : rows)
-    out += fmt::format("{:<22} {:<44} {:>10.5g} {:>10.5g} {:>9.3g} {:>9.3g} {:<5} {}\n",
-                       r.case_name, r.quantity, r.reference, r.value, r.error, r.tolerance,
-                       r.pass ? "yes" : "NO", r.source);
-  return out;
-}
 
 // ------------------------------------------------------------------------------- cylinder
 
@@ -399,9 +394,10 @@ OscillatingResult oscillating_run(const OscillatingParams& p) {
 // ------------------------------------------------------------------------------ the checks
 //
 // Full variants compare with the published spread (validation/<case>/SOURCE.md): reference =
-// centre of the band, tolerance = its half-width. Quick variants are coarse regression runs
-// (D/h = 8-10, small boxes): their tolerances are the coarse set-up's measured deviation from
-// the published value (2026-12-13, SOURCE.md) plus a margin, stated in the row's source.
+// centre of the band, tolerance = its half-width. Quick variants are coarse runs (D/h = 8-10,
+// small boxes) whose literature comparisons are reported; `velum validate --quick` compares each
+// with its recorded value (validation/<case>/quick-reference.csv). Bounds (steadiness, the
+// no-slip goal) are checked in both.
 
 namespace {
 // The forcing of the full checks (SOURCE.md studies): converged multi-direct forcing (8 passes,
@@ -416,11 +412,11 @@ const char* kRe40Lw = "published spread Lw/D 2.21-2.35 (computations; SEC)";
 const char* kRe100Cd = "published spread Cd 1.33-1.45 (Wu & Shu 2009 SEC; others RECALL)";
 const char* kRe100Cl = "published spread Cl 0.30-0.35 (Wu & Shu 2009 SEC; IB codes RECALL)";
 const char* kRe100St = "St 0.160-0.170 (Williamson fit CALC/RECALL, 1989 data DATA)";
-const char* kQuick = "coarse regression band around ";
+const char* kNoSlipGoal = "no-slip goal 1e-3 U (method.md (I.10))";
 } // namespace
 
 namespace {
-// Issue 5 check 5 (SOURCE.md, "no-slip"): the slip after the step, max_l |U_l − I u^{n+1}| / U,
+// The no-slip check (SOURCE.md, "no-slip"): the slip after the step, max_l |U_l − I u^{n+1}| / U,
 // in the steady Re = 40 flow with and without multi-direct forcing. The flow of the check is the
 // small box (blockage 1/12) at D/h = 10 (quick) or 20, markers Δs = h (Uhlmann 2005) on the
 // surface: the slip left is the MDF convergence error in the slow modes of I S (method.md
@@ -441,11 +437,11 @@ std::vector<ValidationRow> no_slip_rows(bool quick, double single) {
   const double mdf = cylinder_run(p).slip;
   const std::string c = "cylinder-re40";
   const std::string tag = fmt::format(" (D/h = {}, ds = h)", p.d_over_h);
-  // measured 2026-12-13: D/h = 10: 9.8e-2 / 7.8e-4; D/h = 20: MDF 8 7.7e-4
+  // D/h = 10: 9.8e-2 (single pass) / 7.8e-4 (MDF 8); D/h = 20: MDF 8 7.7e-4 (SOURCE.md).
   return {
-      row(c, "no-slip max|U - I u|/U, single pass" + tag, 0.0,
-          "Uhlmann single pass: O(dt) slip (method.md (I.16)); regression band", single, 0.12),
-      row(c, "no-slip max|U - I u|/U, MDF 8, omega 1.8" + tag, 0.0, "issue 5: 1e-3 U", mdf, 1e-3)};
+      report_row(c, "no-slip max|U - I u|/U, single pass" + tag, 0.0,
+                 "Uhlmann single pass: O(dt) slip (method.md (I.16))", single, false),
+      check_at_most(c, "no-slip max|U - I u|/U, MDF 8, omega 1.8" + tag, 1e-3, kNoSlipGoal, mdf)};
 }
 } // namespace
 
@@ -460,7 +456,7 @@ std::vector<ValidationRow> cylinder_re40(bool quick) {
     p.half_width = 6.0;
     p.t_end = 30.0;
   } else { // blockage 1/32: D/h = 20 in this box gives Cd 1.556, Lw 2.227 at T = 50 (SOURCE.md;
-           // at T = 25 the wake was still growing: Lw 2.195); D/h = 40 (sixth session, adi):
+           // at T = 25 the wake is still growing: Lw 2.195); D/h = 40 (adi viscous solve):
            // Cd 1.5574, Lw 2.258, slip 1.24e-3 (retracted)
     p.d_over_h = 40;
     p.upstream = 16.0;
@@ -473,20 +469,20 @@ std::vector<ValidationRow> cylinder_re40(bool quick) {
   const std::string tag = fmt::format(" (D/h = {})", p.d_over_h);
   const std::string c = "cylinder-re40";
   std::vector<ValidationRow> rows;
-  if (quick) { // measured 1.870, 2.498, 1.8e-3 (Δs = h; 1.872, 2.507 at 0.9 h)
+  if (quick) { // Cd 1.870, Lw 2.498, drift 1.8e-3 (Δs = h; 1.872, 2.507 at 0.9 h)
+    rows.push_back(coarse(c, "Cd" + tag, 1.565, "Wu & Shu 2009", r.cd_mean));
+    rows.push_back(coarse(c, "Lw/D" + tag, 2.31, "Wu & Shu 2009", r.wake_length));
     rows.push_back(
-        row(c, "Cd" + tag, 1.565, std::string(kQuick) + "Wu & Shu 1.565", r.cd_mean, 0.35));
-    rows.push_back(
-        row(c, "Lw/D" + tag, 2.31, std::string(kQuick) + "Wu & Shu 2.31", r.wake_length, 0.30));
-    rows.push_back(row(c, "steadiness |Cd(T) - Cd(T-5)|", 0.0, "steady state", r.cd_drift, 5e-3));
+        check_at_most(c, "steadiness |Cd(T) - Cd(T-5)|", 5e-3, "steady state", r.cd_drift));
   } else {
     rows.push_back(row(c, "Cd" + tag, 1.55, kRe40Spread, r.cd_mean, 0.05));
     rows.push_back(row(c, "Lw/D" + tag, 2.28, kRe40Lw, r.wake_length, 0.07));
-    rows.push_back(row(c, "steadiness |Cd(T) - Cd(T-5)|", 0.0, "steady state", r.cd_drift, 2e-3));
+    rows.push_back(
+        check_at_most(c, "steadiness |Cd(T) - Cd(T-5)|", 2e-3, "steady state", r.cd_drift));
     // Retracted markers (0.3 h, Δs ≈ 0.9 h) converge slowest: 1.2e-3 at D/h = 20 even with
-    // MDF 16 (SOURCE.md); reported against the same goal.
-    rows.push_back(row(c, "no-slip max|U - I u|/U, this run (retracted, MDF 8)", 0.0,
-                       "issue 5: 1e-3 U", r.slip, 1e-3));
+    // MDF 16 (SOURCE.md); checked against the same goal.
+    rows.push_back(check_at_most(c, "no-slip max|U - I u|/U, this run (retracted, MDF 8)", 1e-3,
+                                 kNoSlipGoal, r.slip));
   }
   for (auto& nr : no_slip_rows(quick, quick ? r.slip : -1.0)) rows.push_back(std::move(nr));
   return rows;
@@ -505,8 +501,8 @@ std::vector<ValidationRow> cylinder_re100(bool quick) {
     p.average_from = 35.0;
   } else {
     // Blockage 1/32 and the inflow 16 D upstream (Wu & Shu: 20 D): with 8 D upstream the
-    // inflow face raised St to 0.171 and Cd by 3 % at either blockage (SOURCE.md, fifth
-    // session). The shedding is saturated from t ≈ 30: window 40-70 and 60-100 agree to 1e-4.
+    // inflow face raises St to 0.171 and Cd by 3 % at either blockage (SOURCE.md). The
+    // shedding is saturated from t ≈ 30: windows 40-70 and 60-100 agree to 1e-4.
     p.d_over_h = 20;
     p.upstream = 16.0;
     p.downstream = 15.0;
@@ -519,13 +515,10 @@ std::vector<ValidationRow> cylinder_re100(bool quick) {
   const std::string tag = fmt::format(" (D/h = {})", p.d_over_h);
   const std::string c = "cylinder-re100";
   std::vector<ValidationRow> rows;
-  if (quick) { // measured 1.607, 0.300, 0.1685
-    rows.push_back(
-        row(c, "mean Cd" + tag, 1.364, std::string(kQuick) + "Wu & Shu 1.364", r.cd_mean, 0.30));
-    rows.push_back(row(c, "Cl amplitude" + tag, 0.344, std::string(kQuick) + "Wu & Shu 0.344",
-                       r.cl_amplitude, 0.08));
-    rows.push_back(
-        row(c, "St" + tag, 0.164, std::string(kQuick) + "Williamson 0.164", r.strouhal, 0.01));
+  if (quick) { // 1.607, 0.300, 0.1685
+    rows.push_back(coarse(c, "mean Cd" + tag, 1.364, "Wu & Shu 2009", r.cd_mean));
+    rows.push_back(coarse(c, "Cl amplitude" + tag, 0.344, "Wu & Shu 2009", r.cl_amplitude));
+    rows.push_back(coarse(c, "St" + tag, 0.164, "Williamson 1989", r.strouhal));
   } else {
     rows.push_back(row(c, "mean Cd" + tag, 1.39, kRe100Cd, r.cd_mean, 0.06));
     rows.push_back(row(c, "Cl amplitude" + tag, 0.325, kRe100Cl, r.cl_amplitude, 0.025));
@@ -536,13 +529,13 @@ std::vector<ValidationRow> cylinder_re100(bool quick) {
 
 std::vector<ValidationRow> sphere_re100(bool quick) {
   SphereParams p;
-  if (quick) { // measured 1.416 (blockage 4.9 %, 2 D upstream)
+  if (quick) { // Cd 1.416 (blockage 4.9 %, 2 D upstream)
     p.d_over_h = 8;
     p.upstream = 2.0;
     p.downstream = 4.0;
     p.half_width = 2.0;
     p.t_end = 8.0;
-  } else { // blockage 2.2 %; measured Cd 1.1345 (without retraction 1.226; SOURCE.md)
+  } else { // blockage 2.2 %; Cd 1.1345 (without retraction 1.226; SOURCE.md)
     p.d_over_h = 12;
     p.upstream = 3.0;
     p.downstream = 5.0;
@@ -554,20 +547,18 @@ std::vector<ValidationRow> sphere_re100(bool quick) {
   const SphereResult r = sphere_run(p);
   const std::string c = "sphere-re100";
   const std::string src = "Clift, Grace & Weber 1978 correlation 1.087 (CALC + SEC)";
-  std::vector<ValidationRow> rows;
-  rows.push_back(row(c, fmt::format("Cd (D/h = {})", p.d_over_h), 1.087,
-                     quick ? std::string(kQuick) + src : src, r.cd_final,
-                     quick ? 0.40 : 0.05 * 1.087));
-  return rows;
+  const std::string q = fmt::format("Cd (D/h = {})", p.d_over_h);
+  if (quick) return {coarse(c, q, 1.087, src, r.cd_final)};
+  return {row(c, q, 1.087, src, r.cd_final, 0.05 * 1.087)};
 }
 
 std::vector<ValidationRow> oscillating_cylinder(bool quick) {
   OscillatingParams p;
-  if (quick) { // measured C_d 3.27, C_i 1.86
+  if (quick) { // C_d 3.27, C_i 1.86
     p.d_over_h = 10;
     p.half_width = 4.0;
     p.cycles = 3.0;
-  } else { // measured C_d 2.089, C_i 1.517 (SOURCE.md; MDF 2 without retraction: 2.28, 1.65)
+  } else { // C_d 2.089, C_i 1.517 (SOURCE.md; MDF 2 without retraction: 2.28, 1.65)
     p.d_over_h = 20;
     p.half_width = 6.0;
     p.cycles = 6.0;
@@ -576,12 +567,11 @@ std::vector<ValidationRow> oscillating_cylinder(bool quick) {
   const OscillatingResult r = oscillating_run(p);
   const std::string c = "oscillating-cylinder";
   const std::string src = "Duetsch et al. 1998 JFM 360, Morison fit (RECALL, unverified)";
-  std::vector<ValidationRow> rows;
-  rows.push_back(row(c, fmt::format("Morison C_d (D/h = {})", p.d_over_h), 2.09,
-                     quick ? std::string(kQuick) + src : src, r.morison_cd, quick ? 1.4 : 0.21));
-  rows.push_back(row(c, fmt::format("Morison C_i (D/h = {})", p.d_over_h), 1.45,
-                     quick ? std::string(kQuick) + src : src, r.morison_ci, quick ? 0.5 : 0.15));
-  return rows;
+  const std::string qd = fmt::format("Morison C_d (D/h = {})", p.d_over_h);
+  const std::string qi = fmt::format("Morison C_i (D/h = {})", p.d_over_h);
+  if (quick)
+    return {coarse(c, qd, 2.09, src, r.morison_cd), coarse(c, qi, 1.45, src, r.morison_ci)};
+  return {row(c, qd, 2.09, src, r.morison_cd, 0.21), row(c, qi, 1.45, src, r.morison_ci, 0.15)};
 }
 
 } // namespace velum::ibm

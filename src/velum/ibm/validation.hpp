@@ -10,12 +10,11 @@
 
 namespace velum::ibm {
 
-/// One compared quantity (the same fields as velum::fluid::validation::ValidationRow):
-/// error = |value − reference|, pass = error <= tolerance.
-using ValidationRow = velum::ValidationRow; // core/validation_row.hpp
+/// One compared quantity (core/validation_row.hpp).
+using ValidationRow = velum::ValidationRow;
 
 /// Prints rows as an aligned table.
-std::string format_rows(const std::vector<ValidationRow>& rows);
+using velum::format_rows;
 
 /// Flow past a fixed circular cylinder (D = 1 at the origin) in a box [−upstream, downstream] ×
 /// [−half_width, half_width]: uniform inflow at x−, convective outflow at x+, slip (or periodic)
@@ -112,8 +111,9 @@ struct OscillatingResult {
 
 OscillatingResult oscillating_run(const OscillatingParams& p);
 
-/// Checks (validation/<case>/SOURCE.md); `quick` runs a coarse variant in seconds (regression
-/// bands, stated in each row), the full variant the resolution the issue asks for.
+/// Checks (validation/<case>/SOURCE.md). Full: the published band; quick: a coarse variant in
+/// seconds whose literature comparisons are reported (`velum validate --quick` compares them
+/// with their recorded values) and whose bounds are checked.
 std::vector<ValidationRow> cylinder_re40(bool quick);
 std::vector<ValidationRow> cylinder_re100(bool quick);
 std::vector<ValidationRow> sphere_re100(bool quick);

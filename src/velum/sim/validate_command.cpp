@@ -3,8 +3,10 @@
 #include "velum/core/strings.hpp"
 #include "velum/sim/commands.hpp"
 #include "velum/sim/validation.hpp"
+#include "velum/sim/validation_quick.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fmt/format.h>
@@ -38,11 +40,27 @@ int validate(const std::vector<std::string>& names, bool quick, bool list_only,
     ran.push_back(c.name);
     fmt::print("validate {}{} ...\n", c.name, quick ? " (quick)" : "");
     std::fflush(stdout);
-    for (auto& r : c.run(quick)) {
-      fmt::print("  {:<40} ref {:<12.6g} velum {:<12.6g} err {:<10.3g} tol {:<8.3g} {}\n",
-                 r.quantity, r.reference, r.value, r.error, r.tolerance, r.pass ? "pass" : "FAIL");
-      rows.push_back(std::move(r));
+    std::vector<ValidationRow> case_rows = run_validation_case(c, quick);
+    for (const auto& r : case_rows) {
+      const Verdict v = verdict(r);
+      const std::string check =
+          r.kind == RowKind::at_least   ? fmt::format("min {:.3g}", r.reference)
+          : r.kind == RowKind::at_most  ? fmt::format("max {:.3g}", r.reference)
+          : r.kind == RowKind::reported ? std::string("reported")
+                                        : fmt::format("tol {:.3g}", r.tolerance);
+      fmt::print("  {:<40} ref {:<12.6g} velum {:<12.6g} err {:<10.3g} {:<14} {}\n", r.quantity,
+                 r.reference, r.value, r.error, check,
+                 v == Verdict::reported ? "" : verdict_name(v));
+      if (v == Verdict::fail && r.regression && std::isnan(r.reference))
+        fmt::print("    {}\n", r.source);
     }
+    // Every row at full precision, per case, for the plots and for recording quick values
+    // (scripts/record_quick_reference.py).
+    const fs::path rows_dir = report_dir / "validation";
+    ensure_writable_directory(rows_dir);
+    write_text_atomically(rows_dir / fmt::format("{}{}-rows.csv", c.name, quick ? "-quick" : ""),
+                          rows_csv(case_rows));
+    rows.insert(rows.end(), case_rows.begin(), case_rows.end());
   }
   ensure_writable_directory(report_dir);
   const fs::path report = report_dir / (quick ? "validation-quick.md" : "validation.md");
@@ -53,16 +71,15 @@ int validate(const std::vector<std::string>& names, bool quick, bool list_only,
   }
   // Only the rows of the cases run are replaced; the rest of the report stays.
   write_text_atomically(report, update_validation_report(existing, rows, ran, quick));
-  const auto failed =
-      std::count_if(rows.begin(), rows.end(), [](const auto& r) { return !r.pass; });
-  fmt::print("{} of {} checks passed; report: {}\n", rows.size() - static_cast<std::size_t>(failed),
-             rows.size(), report.string());
+  // The exit code follows the checked rows only; reported rows carry no verdict.
+  const ValidationCounts counts = count_rows(rows);
+  fmt::print("{}; report: {}\n", summary_line(counts), report.string());
 #ifdef VELUM_SOURCE_DIR
-  // One plot per case (error against tolerance) beside the report, by matplotlib; optional.
+  // One plot per case (error against tolerance) from the rows csv, by matplotlib; optional.
   const fs::path script = fs::path(VELUM_SOURCE_DIR) / "scripts" / "plot_validation.py";
   if (fs::exists(script) && fs::exists("/usr/bin/python3")) {
-    std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' '{}'", script.string(),
-                                  report.string(), (report_dir / "validation").string());
+    std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' {}", script.string(),
+                                  (report_dir / "validation").string(), quick ? "quick" : "full");
     for (const auto& n : ran) cmd += " '" + n + "'";
     if (std::system((cmd + " > /dev/null").c_str()) == 0)
       fmt::print("plots: {}/<case>{}-checks.png\n", (report_dir / "validation").string(),
@@ -71,7 +88,7 @@ int validate(const std::vector<std::string>& names, bool quick, bool list_only,
       fmt::print("plots: not written (needs /usr/bin/python3 with matplotlib)\n");
   }
 #endif
-  return failed == 0 ? 0 : 1;
+  return counts.failed == 0 ? 0 : 1;
 }
 
 } // namespace velum::sim

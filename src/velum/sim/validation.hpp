@@ -16,7 +16,7 @@ using ValidationRow = velum::ValidationRow; // core/validation_row.hpp
 /// Case overrides that give a coupled validation run the same FFTW plans on every machine and
 /// run (FFTW_ESTIMATE, no wisdom cache), as the fluid validations have: measured plans change
 /// the last digits of the transforms, and the coarse quick flag amplifies that to 0.8 % in its
-/// amplitude (docs/validation.md, eighth session).
+/// amplitude (validation/flag-huang-sung2010/SOURCE.md).
 inline constexpr const char* kFixedPlans[2] = {"fluid.fft.rigor=\"estimate\"",
                                                "fluid.fft.wisdom=\"none\""};
 
@@ -29,14 +29,29 @@ struct ValidationCase {
 /// Every registered validation case.
 const std::vector<ValidationCase>& validation_cases();
 
-/// Markdown table of rows.
+/// Runs one case; a quick run compares its rows with the case's recorded values
+/// (validation/<case>/quick-reference.csv, sim/validation_quick.hpp).
+std::vector<ValidationRow> run_validation_case(const ValidationCase& c, bool quick);
+
+/// Checked rows (pass + fail) and reported rows, as `velum validate` prints them.
+struct ValidationCounts {
+  std::size_t checked = 0, passed = 0, failed = 0, reported = 0;
+};
+ValidationCounts count_rows(const std::vector<ValidationRow>& rows);
+/// "N checked: P pass, F fail; M reported".
+std::string summary_line(const ValidationCounts& c);
+
+/// Markdown table of rows (with a header; `check` says how each row is judged).
 std::string validation_markdown(const std::vector<ValidationRow>& rows, bool quick);
 
-/// The report after a run of `cases_run`: the table lives between the markers
-/// `<!-- velum validate: begin -->` and `<!-- velum validate: end -->` of `existing` (the rest of
-/// the file, hand-written findings included, is kept); rows of cases not run this time are kept,
-/// those of the cases run are replaced; rows are ordered as validation_cases(). An empty
-/// `existing` gives a new file; one without markers gets the table appended.
+/// The report after a run of `cases_run`. A case whose table has its own markers,
+/// `<!-- velum validate: begin NAME -->` and `<!-- velum validate: end NAME -->`, gets its rows
+/// there (docs/validation.md: one section per case); the other cases run go to the shared table
+/// between `<!-- velum validate: begin -->` and `<!-- velum validate: end -->`
+/// (docs/validation-quick.md), where rows of cases not run this time are kept and rows are
+/// ordered as validation_cases(). Everything outside the markers, hand-written text included, is
+/// kept. An empty `existing` gives a new file with a shared table; a file with neither marker
+/// gets a section with its own markers appended per case run.
 std::string update_validation_report(const std::string& existing,
                                      const std::vector<ValidationRow>& rows,
                                      const std::vector<std::string>& cases_run, bool quick);

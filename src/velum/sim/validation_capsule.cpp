@@ -79,14 +79,14 @@ std::vector<ValidationRow> validate_capsule_shear(bool quick) {
   rows.push_back(capsule_row("Taylor deformation per capillary number D/Ca" + tag, theory, src,
                              D / Ca, quick ? 0.05 : 0.03, true, note));
   rows.push_back(capsule_row("inclination of the long axis [deg]" + tag, 45.0,
-                             "small-deformation limit 45° (reported: O(Ca) below it)", incl, inf,
-                             false, note));
+                             "small-deformation limit 45° (O(Ca) below it)", incl, inf, false,
+                             note));
   rows.push_back(capsule_row("tank-treading spin / (γ̇/2)" + tag, 1.0,
-                             "a sphere in simple shear turns at γ̇/2 (reported)",
-                             -spin / (0.5 * shear_rate), inf, true, note));
-  rows.push_back(capsule_row("enclosed volume change |ΔV/V|" + tag, 0.0,
-                             "incompressible interior (volume term kV = 1000)", std::abs(dV), 1e-3,
-                             false, note));
+                             "a sphere in simple shear turns at γ̇/2", -spin / (0.5 * shear_rate),
+                             inf, true, note));
+  rows.push_back(check_at_most(kName, "enclosed volume change |ΔV/V|" + tag, 1e-3,
+                               "incompressible interior (volume term kV = 1000)", std::abs(dV),
+                               note));
   return rows;
 }
 

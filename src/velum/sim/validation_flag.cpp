@@ -18,12 +18,16 @@ const std::filesystem::path kCase =
     std::filesystem::path(VELUM_SOURCE_DIR) / "validation" / "flag-huang-sung2010";
 const char* kName = "flag-huang-sung2010";
 
+std::string run_note(const FlagRun& r) {
+  return fmt::format("L/h = {}, β = {:g}, {} periods in t = [{:.2f}, {:.2f}], {} steps, {:.0f} s",
+                     r.per_L, r.beta, r.n_periods, r.t_begin, r.t_end, r.steps, r.wall_seconds);
+}
+
+// A relative check at `tol` (+inf: reported) with the run's details in the note.
 ValidationRow flag_row(std::string quantity, double ref, std::string source, const FlagRun& r,
-                       double value, double tol, bool absolute = false) {
-  return make_row(
-      kName, std::move(quantity), ref, std::move(source), value, tol, !absolute,
-      fmt::format("L/h = {}, β = {:g}, {} periods in t = [{:.2f}, {:.2f}], {} steps, {:.0f} s",
-                  r.per_L, r.beta, r.n_periods, r.t_begin, r.t_end, r.steps, r.wall_seconds));
+                       double value, double tol) {
+  return make_row(kName, std::move(quantity), ref, std::move(source), value, tol, true,
+                  run_note(r));
 }
 } // namespace
 
@@ -88,26 +92,27 @@ std::vector<ValidationRow> validate_flag_huang_sung2010(bool quick) {
   std::vector<ValidationRow> rows;
   // The self-intersection goal: no intersecting pair in any sampled state.
   auto contact_rows = [&](const FlagRun& r, const std::string& tag) {
-    rows.push_back(flag_row("intersecting triangle pairs (all samples)" + tag, 0.0,
-                            "issue 6: no self-intersection", r,
-                            static_cast<double>(r.intersections), 0.0, true));
-    rows.push_back(flag_row("min gap between parts >= 0.1 L apart at rest" + tag, 0.1,
-                            "flat sheet: 0.1 (reported)", r, r.min_gap, inf));
+    rows.push_back(check_at_most(kName, "intersecting triangle pairs (all samples)" + tag, 0.0,
+                                 "no self-intersection", static_cast<double>(r.intersections),
+                                 run_note(r)));
+    rows.push_back(report_row(kName, "min gap between parts >= 0.1 L apart at rest" + tag, 0.1,
+                              "flat sheet: 0.1", r.min_gap, false, run_note(r)));
   };
   if (quick) {
     // L/h = 12 (12 x 12 plate cells), one period: a coarse regression check of the 3D coupling.
-    // It must keep flapping (St in a 20 % band of the published value; the amplitude is far
-    // from converged there and only reported) and not intersect itself. At L/h = 8 the flutter
-    // decays (half-swings 0.23 -> 0.07 L from t = 2.5 to 10.5), so that grid cannot serve.
+    // Amplitude and St are far from converged there (St 15 % below the published value): both
+    // are reported, and `velum validate --quick` compares them with their recorded values; the
+    // flag must not intersect itself. At L/h = 8 the flutter decays (half-swings 0.23 -> 0.07 L
+    // from t = 2.5 to 10.5), so that grid cannot serve.
     const FlagRun r = run_flag(12, 1e-4, 10.0, 3.0, dir(12, 1e-4));
     const std::string tag = " (L/h = 12, quick)";
     rows.push_back(
         flag_row("trailing-edge peak-to-peak A/L" + tag, 0.75, src, r, r.peak_to_peak, inf));
-    rows.push_back(flag_row("Strouhal number fL/U" + tag, 0.263, src, r, r.strouhal, 0.20));
+    rows.push_back(flag_row("Strouhal number fL/U" + tag, 0.263, src, r, r.strouhal, inf));
     contact_rows(r, tag);
     return rows;
   }
-  // The goal: L/h = 32, 5 % on A/L and St (issue 6, validation 2), to t = 20 as the issue asks:
+  // The goal: L/h = 32, 5 % on A/L and St, to t = 20:
   // the whole periods after t = 7 (three), past the release swing, whose first period is longer
   // and wider in the digitized references too (docs/validation/flag-huang-sung2010.md).
   const double t_settled = 7.0;
@@ -123,7 +128,7 @@ std::vector<ValidationRow> validate_flag_huang_sung2010(bool quick) {
     // docs/method/ibm.md (I.18)) in place of direct forcing. Their gains were not found: α_H =
     // 100, β_H = 0.25 in their units, × M L/h = 32 per unit mass here; λΔt(αΔt + 2β) = 0.10–0.18
     // at the run's CFL-limited dt, 0.61 at its cap, against the limit 4 of (I.19)
-    // (docs/validation/flag-huang-sung2010.md, tenth session).
+    // (docs/validation/flag-huang-sung2010.md).
     const int n = 32;
     const double per_mass = 1.0 * n; // M L/h with the case's mass ratio M = 1
     const FlagRun f = run_flag(n, 1e-4, 20.0, t_settled, dir(n, 1e-4).string() + "_feedback",

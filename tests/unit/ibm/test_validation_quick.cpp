@@ -1,25 +1,39 @@
-// Quick (coarse) variants of the rigid-body validations as regression tests. Their bands are
-// wider than the full variants' because of the coarse grids and small boxes (D/h = 8-10,
-// blockage 1/8-1/12); validation/<case>/SOURCE.md lists the measured numbers of both.
+// Quick (coarse) variants of the rigid-body validations as regression tests: each value is
+// compared with its recorded value (validation/<case>/quick-reference.csv), as `velum validate
+// --quick` does; the bounds (steadiness, the no-slip goal) are checked. The coarse grids and
+// small boxes (D/h = 8-10, blockage 1/8-1/12) are far from the published values, which the
+// full variants check; validation/<case>/SOURCE.md lists the measured numbers of both.
 #include "test_common.hpp"
+#include "velum/sim/validation_quick.hpp"
 
 using namespace velum::ibm;
-using velum::ibm::testing::expect_all_pass;
+
+namespace {
+void expect_matches_record(std::vector<ValidationRow> rows, const std::string& case_name) {
+  ASSERT_FALSE(rows.empty());
+  velum::sim::compare_with_recorded(rows, case_name);
+  for (const auto& r : rows) EXPECT_NE(velum::verdict(r), velum::Verdict::fail) << r.source;
+  std::cout << format_rows(rows);
+}
+} // namespace
 
 TEST(ValidationQuick, CylinderRe40) {
-  expect_all_pass(cylinder_re40(true));
+  expect_matches_record(cylinder_re40(true), "cylinder-re40");
 }
 
 TEST(ValidationQuick, CylinderRe100) {
-  expect_all_pass(cylinder_re100(true));
+  const auto rows = cylinder_re100(true);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_GT(rows[1].value, 0.2) << "the wake sheds"; // Cl amplitude 0.300
+  expect_matches_record(rows, "cylinder-re100");
 }
 
 TEST(ValidationQuick, SphereRe100) {
-  expect_all_pass(sphere_re100(true));
+  expect_matches_record(sphere_re100(true), "sphere-re100");
 }
 
 TEST(ValidationQuick, OscillatingCylinder) {
-  expect_all_pass(oscillating_cylinder(true));
+  expect_matches_record(oscillating_cylinder(true), "oscillating-cylinder");
 }
 
 TEST(ValidationQuick, OscillatingCylinderNeedsTheInternalFluidTerm) {

@@ -3,20 +3,26 @@
 // (validation/capsule-shear/SOURCE.md; the full check, a/h = 16, asks 3 %), the long axis near
 // 45°, the membrane tank-treading near γ̇/2, the enclosed volume held.
 #include "velum/sim/validation_capsule.hpp"
+#include "velum/sim/validation_quick.hpp"
 
 #include <gtest/gtest.h>
 
 TEST(ValidationCapsuleQuick, DeformationPerCapillaryNumberFollowsSmallDeformationTheory) {
-  const auto rows = velum::sim::validate_capsule_shear(true);
+  auto rows = velum::sim::validate_capsule_shear(true);
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& r : rows) {
     RecordProperty(r.quantity, std::to_string(r.value));
-    EXPECT_TRUE(r.pass) << r.quantity << ": " << r.value << " vs " << r.reference << " (error "
-                        << r.error << ", tolerance " << r.tolerance << ")";
+    EXPECT_NE(velum::verdict(r), velum::Verdict::fail)
+        << r.quantity << ": " << r.value << " vs " << r.reference << " (error " << r.error
+        << ", tolerance " << r.tolerance << ")";
   }
   // Reported rows, bounded here: Ca = 1/120 is small, so the long axis is within a degree of
   // 45° (below it) and the sphere-like capsule turns within 3 % of γ̇/2 (44.5°, 0.991 measured).
   EXPECT_LT(rows[1].value, 45.0);
   EXPECT_GT(rows[1].value, 44.0);
   EXPECT_NEAR(rows[2].value, 1.0, 0.03);
+  // What `velum validate --quick` checks: each value against its recorded value.
+  velum::sim::compare_with_recorded(rows, "capsule-shear");
+  for (const auto& r : rows)
+    EXPECT_NE(velum::verdict(r), velum::Verdict::fail) << velum::format_rows({r});
 }

@@ -1,50 +1,57 @@
-// Quick coarse variant of the filament validation (L/h = 32): the coupled solver must flap at
-// the published Strouhal number within the quick band (the full check is `velum validate
-// filament-huang2007`, L/h = 64, 3%).
+// Quick coarse variants of the coupled validations: the physics each must show, and each value
+// compared with its recorded value (validation/<case>/quick-reference.csv) as `velum validate
+// --quick` does. The full checks are `velum validate filament-huang2007` (L/h = 64) and
+// `velum validate stiff-limit two-filaments`.
 #include "velum/sim/validation_fsi.hpp"
+#include "velum/sim/validation_quick.hpp"
 
 #include <gtest/gtest.h>
 
-TEST(ValidationFsiQuick, FilamentFlapsAtThePublishedStrouhalNumber) {
-  const auto rows = velum::sim::validate_filament_huang2007(true);
-  ASSERT_EQ(rows.size(), 6u);
+namespace {
+void expect_matches_record(std::vector<velum::ValidationRow> rows, const std::string& case_name) {
+  velum::sim::compare_with_recorded(rows, case_name);
   for (const auto& r : rows) {
-    RecordProperty(r.quantity, std::to_string(r.value));
-    EXPECT_TRUE(r.pass) << r.quantity << ": " << r.value << " vs " << r.reference << " (error "
-                        << r.error << ", tolerance " << r.tolerance << ")";
+    ::testing::Test::RecordProperty(r.quantity, std::to_string(r.value));
+    EXPECT_NE(velum::verdict(r), velum::Verdict::fail) << velum::format_rows({r});
   }
-  // The flapping must be real: a half-amplitude of at least 0.2 L by t = 22 (0.416 L measured).
+}
+} // namespace
+
+TEST(ValidationFsiQuick, FilamentFlapsAndMatchesItsRecordedValues) {
+  const auto rows = velum::sim::validate_filament_huang2007(true);
+  ASSERT_EQ(rows.size(), 7u);
+  // The flapping must be real: a half-amplitude of at least 0.2 L by t = 22 (0.416 L measured),
+  // near the published Strouhal number 0.31 (0.311 measured).
   EXPECT_GT(rows[0].value, 0.2);
+  EXPECT_NEAR(rows[3].value, 0.31, 0.03);
+  EXPECT_EQ(velum::verdict(rows[4]), velum::Verdict::pass) << "power balance";
   // The no-slip residual of the case's forcing (after the viscous solve, 8 MDF passes, ω 1.8):
-  // 0.0057 U RMS over t = 12–19 (docs/validation.md); a forcing regression (3 passes in
-  // Uhlmann's order: 0.018, one pass: 0.034) would show here.
-  EXPECT_GT(rows[4].value, 0.0);
-  EXPECT_LT(rows[4].value, 0.009);
+  // 0.0057 U RMS over t = 12–19; a forcing regression (3 passes in Uhlmann's order: 0.018, one
+  // pass: 0.034) would show here.
+  EXPECT_GT(rows[5].value, 0.0);
+  EXPECT_LT(rows[5].value, 0.009);
+  expect_matches_record(rows, "filament-huang2007");
 }
 
 TEST(ValidationFsiQuick, StiffFilamentHasTheForcesOfTheRigidPlate) {
-  // Issue 6, verification 3 (quick: L/h = 16): EI = 100 within 1 % of the rigid body.
+  // Quick: L/h = 16; EI = 100 within 1 % of the rigid body.
   const auto rows = velum::sim::validate_stiff_limit(true);
   ASSERT_EQ(rows.size(), 4u);
-  for (const auto& r : rows) {
-    RecordProperty(r.quantity, std::to_string(r.value));
-    EXPECT_TRUE(r.pass) << r.quantity << ": " << r.value << " vs " << r.reference;
-  }
+  for (const auto& r : rows) EXPECT_NE(velum::verdict(r), velum::Verdict::fail) << r.quantity;
   EXPECT_LT(rows[2].error, 0.01);
   EXPECT_LT(rows[3].error, 0.01);
   // The softer plate deflects and loses lift: the check can tell a flexible plate apart.
   EXPECT_GT(rows[1].error, 0.02);
+  expect_matches_record(rows, "stiff-limit");
 }
 
 TEST(ValidationFsiQuick, TwoFilamentsEightTenthsOfALengthApartFlapOutOfPhase) {
-  // Regression on Velum's own result (docs/validation.md): from an in-phase start, two
+  // Velum's own result (validation/two-filaments/SOURCE.md): from an in-phase start, two
   // filaments 0.8 L apart turn out of phase by t ≈ 27 (correlation −0.73 over t = 27–32 with the
   // converged forcing; −0.95 over t = 40–60), without touching.
   const auto rows = velum::sim::validate_two_filaments(true);
   ASSERT_EQ(rows.size(), 2u);
-  for (const auto& r : rows) {
-    RecordProperty(r.quantity, std::to_string(r.value));
-    EXPECT_TRUE(r.pass) << r.quantity << ": " << r.value;
-  }
   EXPECT_LT(rows[0].value, -0.5);
+  EXPECT_EQ(velum::verdict(rows[1]), velum::Verdict::pass) << "no interpenetration";
+  expect_matches_record(rows, "two-filaments");
 }

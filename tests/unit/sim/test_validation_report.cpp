@@ -1,24 +1,18 @@
-// `velum validate NAME` replaces the rows of the cases it ran and keeps everything else of the
-// report, hand-written text included (nothing lost when one case is re-run).
+// The report of `velum validate`: re-running one case replaces its rows and keeps everything
+// else (per-case markers in docs/validation.md, the shared table of docs/validation-quick.md);
+// the verdict column says pass, FAIL or reported; the summary counts checked and reported rows
+// apart.
 #include "velum/sim/validation.hpp"
 
 #include <gtest/gtest.h>
+#include <limits>
 
 using velum::ValidationRow;
 using velum::sim::update_validation_report;
 
 namespace {
 ValidationRow make(std::string c, std::string q, double v) {
-  ValidationRow r;
-  r.case_name = std::move(c);
-  r.quantity = std::move(q);
-  r.reference = 1.0;
-  r.source = "src";
-  r.value = v;
-  r.error = std::abs(v - 1.0);
-  r.tolerance = 0.1;
-  r.pass = r.error <= r.tolerance;
-  return r;
+  return velum::check_within(std::move(c), std::move(q), 1.0, "src", v, 0.1, false);
 }
 } // namespace
 
@@ -39,11 +33,60 @@ TEST(ValidationReport, ReRunningOneCaseKeepsTheOthersAndTheText) {
   EXPECT_LT(second.find("| poiseuille |"), second.find("| stiff-limit |"));
 }
 
-TEST(ValidationReport, AFileWithoutMarkersGetsTheTableAppended) {
+TEST(ValidationReport, EachCaseWithItsOwnMarkersGetsItsTableInPlace) {
+  const std::string text = "# Validation\n\n## poiseuille\n\nset-up text\n\n"
+                           "<!-- velum validate: begin poiseuille -->\nold\n"
+                           "<!-- velum validate: end poiseuille -->\n\nafter poiseuille\n\n"
+                           "## stiff-limit\n\n<!-- velum validate: begin stiff-limit -->\n"
+                           "| stiff-limit | b | 1 | src | 7 | 6 | x | pass |\n"
+                           "<!-- velum validate: end stiff-limit -->\n";
+  const std::string out =
+      update_validation_report(text, {make("poiseuille", "a", 1.02)}, {"poiseuille"}, false);
+  EXPECT_EQ(out.find("old"), std::string::npos);
+  EXPECT_NE(out.find("| poiseuille | a | 1 | src | 1.02 |"), std::string::npos);
+  EXPECT_NE(out.find("set-up text"), std::string::npos);
+  EXPECT_NE(out.find("after poiseuille"), std::string::npos);
+  EXPECT_NE(out.find("| stiff-limit | b | 1 | src | 7 |"), std::string::npos) << "untouched";
+  EXPECT_EQ(out.find("<!-- velum validate: begin -->"), std::string::npos) << "no shared table";
+  EXPECT_LT(out.find("| poiseuille | a |"), out.find("<!-- velum validate: end poiseuille -->"));
+}
+
+TEST(ValidationReport, AFileWithoutMarkersGetsASectionPerCaseAppended) {
   const std::string text = "# Findings\n\n| a | table | of mine |\n";
   const std::string out =
       update_validation_report(text, {make("poiseuille", "a", 1.0)}, {"poiseuille"}, false);
   EXPECT_EQ(out.rfind(text, 0), 0u) << "the hand-written text is kept unchanged at the top";
-  EXPECT_NE(out.find("<!-- velum validate: begin -->"), std::string::npos);
+  EXPECT_NE(out.find("<!-- velum validate: begin poiseuille -->"), std::string::npos);
   EXPECT_NE(out.find("| poiseuille | a |"), std::string::npos);
+  // Running it again replaces the section's table instead of appending another.
+  const std::string again =
+      update_validation_report(out, {make("poiseuille", "a", 1.05)}, {"poiseuille"}, false);
+  EXPECT_EQ(again.find("| 1 | src | 1 |"), std::string::npos);
+  EXPECT_NE(again.find("| 1.05 |"), std::string::npos);
+  EXPECT_EQ(again.find("begin poiseuille"), again.rfind("begin poiseuille"));
+}
+
+TEST(ValidationReport, ReportedRowsNeverSayPassAndAreCountedApart) {
+  const std::vector<ValidationRow> rows = {
+      velum::report_row("poiseuille", "shown", 0.33, "src", 0.41),
+      velum::check_at_least("poiseuille", "order", 3.5, "src", 4.0),
+      velum::check_at_most("poiseuille", "div", 1e-12, "src", 1e-10),
+      velum::report_row("poiseuille", "broken", 0.33, "src",
+                        std::numeric_limits<double>::quiet_NaN())};
+  const std::string md = update_validation_report("", rows, {"poiseuille"}, true);
+  const auto line = [&](const std::string& q) {
+    const auto b = md.find("| poiseuille | " + q + " |");
+    return md.substr(b, md.find('\n', b) - b);
+  };
+  EXPECT_NE(line("shown").find("| reported |"), std::string::npos) << line("shown");
+  EXPECT_EQ(line("shown").find("pass"), std::string::npos) << line("shown");
+  EXPECT_NE(line("order").find("| value ≥ reference | pass |"), std::string::npos);
+  EXPECT_NE(line("div").find("**FAIL**"), std::string::npos);
+  EXPECT_NE(line("broken").find("**FAIL**"), std::string::npos) << "a NaN is no report";
+  const auto n = velum::sim::count_rows(rows);
+  EXPECT_EQ(n.checked, 3u);
+  EXPECT_EQ(n.passed, 1u);
+  EXPECT_EQ(n.failed, 2u);
+  EXPECT_EQ(n.reported, 1u);
+  EXPECT_EQ(velum::sim::summary_line(n), "3 checked: 1 pass, 2 fail; 1 reported");
 }
