@@ -35,8 +35,14 @@ def plot(path, png, title):
         label = r["quantity"]
         if kind in ("at-least", "at-most"):
             # Distance to the bound in decades; the bound is the black tick at 1.
-            bar = val / ref if kind == "at-least" else (ref / val if val > 0 else 1e16)
-            bar = bar if ref != 0 else 1.0
+            # at-least: value/bound, at-most: bound/value; > 1 holds. A zero bound or value
+            # has no ratio: shown as 1e3 (holds) or 1e-3 (fails).
+            if kind == "at-least" and ref > 0:
+                bar = val / ref
+            elif kind == "at-most" and ref > 0 and val > 0:
+                bar = ref / val
+            else:
+                bar = 1e3 if verdict == "pass" else 1e-3
             tick = 1.0
             label += f" ({'≥' if kind == 'at-least' else '≤'} {ref:.3g})"
         else:
