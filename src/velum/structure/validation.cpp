@@ -47,18 +47,6 @@ double tl_EI() {
 
 } // namespace
 
-std::string format_table(const std::vector<ValidationRow>& rows) {
-  std::string s = "| case | quantity | reference | value | error | tolerance | pass | source | "
-                  "note |\n|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : rows)
-    s += fmt::format("| {} | {} | {:.6g} | {:.6g} | {:.3e} | {} | {} | {} | {} |\n", r.case_name,
-                     r.quantity, r.reference, r.value, r.error,
-                     std::isinf(r.tolerance) ? std::string("report")
-                                             : fmt::format("{:g}", r.tolerance),
-                     r.pass ? "yes" : "NO", r.source, r.note);
-  return s;
-}
-
 void run_tip_load(TipLoadRun& run) {
   VELUM_CHECK(run.n_nodes >= 3, "cantilever: need at least 3 nodes (got {})", run.n_nodes);
   VELUM_CHECK(run.P > 0.0, "cantilever: tip load P = {}: expected > 0 [N]", run.P);

@@ -14,9 +14,6 @@ namespace velum::structure {
 /// One compared number.
 using ValidationRow = velum::ValidationRow; // core/validation_row.hpp
 
-/// Markdown table of rows.
-std::string format_table(const std::vector<ValidationRow>& rows);
-
 /// Settings and result of one damped tip-loaded cantilever run (thesis table 4.1).
 struct TipLoadRun {
   int n_nodes = 32;
