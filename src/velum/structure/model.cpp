@@ -4,6 +4,8 @@
 #include "velum/structure/parallel.hpp"
 #include "velum/structure/terms.hpp"
 
+#include <algorithm>
+
 namespace velum::structure {
 
 template <int Dim>
@@ -31,12 +33,15 @@ ForceTerm<Dim>& Model<Dim>::add(std::unique_ptr<ForceTerm<Dim>> term) {
 template <int Dim>
 void Model<Dim>::clamp_patch(const std::string& patch) {
   const auto& nodes = membrane_.topology().patch(patch);
+  VELUM_CHECK(std::find(clamped_.begin(), clamped_.end(), patch) == clamped_.end(),
+              "patch '{}' is clamped twice", patch);
   auto geometry = clamp_geometry(membrane_, nodes, patch);
   const std::size_t n = terms_.size(); // not the ghost terms appended below
   for (std::size_t i = 0; i < n; ++i)
     if (auto g = terms_[i]->clamp_term(geometry)) terms_.push_back(std::move(g));
   membrane_.pin_patch(patch);
   clamps_.push_back(std::move(geometry));
+  clamped_.push_back(patch);
 }
 
 template <int Dim>

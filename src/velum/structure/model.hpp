@@ -52,6 +52,7 @@ private:
   Membrane<Dim> membrane_;
   std::vector<std::unique_ptr<ForceTerm<Dim>>> terms_;
   std::vector<std::vector<GhostHinge<Dim>>> clamps_;
+  std::vector<std::string> clamped_; ///< the clamped patches' names
   std::vector<VecD> external_;
 };
 

@@ -105,6 +105,8 @@ TEST(Clamp, RefusesPatchesWithoutATangentToHold) {
   Model<3> plate(Membrane<3>(inside, r.points));
   EXPECT_THROW(plate.clamp_patch("inside"), Error); // an interior edge: no boundary edge
   EXPECT_THROW(plate.clamp_patch("corner"), Error); // one node
+  line.clamp_patch("leading_edge");
+  EXPECT_THROW(line.clamp_patch("leading_edge"), Error); // twice
 }
 
 // The user-level cantilever: a line from (0, 0) to (L, 0), bend/angle with EI and
