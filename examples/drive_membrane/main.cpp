@@ -4,9 +4,9 @@
 //    damping/viscous, clamped at its leading edge) is driven by *this program's* marker forces
 //    through structure::SolverInterface, the loop of its header (read markers, compute forces,
 //    set_marker_forces, advance). Under a uniform load q per unit length it settles to the static
-//    tip deflection of the discrete beam (to 0.1%), which lies between the Euler–Bernoulli values
-//    q l^4 / (8 EI) for the clamp at either end of the clamped first segment (small deflection;
-//    e.g. Timoshenko & Gere, Mechanics of Materials, table of cantilever deflections).
+//    tip deflection of the discrete beam (to 0.1%), which is within a few ds^2 of the
+//    Euler–Bernoulli value q L^4 / (8 EI) (small deflection; e.g. Timoshenko & Gere, Mechanics of
+//    Materials, table of cantilever deflections): the clamp is second order (method S.28).
 // 2. A case given as a string, validated against the case-file schema as `velum check` does, and
 //    run a few steps with sim::Simulation (here a structure-only flag swinging under gravity).
 //

@@ -33,15 +33,21 @@ ForceTerm<Dim>& Model<Dim>::add(std::unique_ptr<ForceTerm<Dim>> term) {
 template <int Dim>
 void Model<Dim>::clamp_patch(const std::string& patch) {
   const auto& nodes = membrane_.topology().patch(patch);
-  VELUM_CHECK(std::find(clamped_.begin(), clamped_.end(), patch) == clamped_.end(),
-              "patch '{}' is clamped twice", patch);
   auto geometry = clamp_geometry(membrane_, nodes, patch);
+  // A site (2D: the end node; 3D: the boundary edge) held twice would double its ghost hinge;
+  // patches can alias one another (leading_edge and start on a line).
+  for (const auto& g : geometry) {
+    const auto site = std::make_pair(std::min(g.nodes[0], g.nodes[Dim == 2 ? 0 : 1]),
+                                     std::max(g.nodes[0], g.nodes[Dim == 2 ? 0 : 1]));
+    const auto [it, fresh] = clamped_.emplace(site, patch);
+    VELUM_CHECK(fresh, "cannot clamp patch '{}': {} {} is already clamped by patch '{}'", patch,
+                Dim == 2 ? "node" : "the boundary edge at node", g.nodes[0], it->second);
+  }
   const std::size_t n = terms_.size(); // not the ghost terms appended below
   for (std::size_t i = 0; i < n; ++i)
     if (auto g = terms_[i]->clamp_term(geometry)) terms_.push_back(std::move(g));
   membrane_.pin_patch(patch);
   clamps_.push_back(std::move(geometry));
-  clamped_.push_back(patch);
 }
 
 template <int Dim>

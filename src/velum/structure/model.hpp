@@ -6,6 +6,7 @@
 #include "velum/structure/membrane.hpp"
 #include "velum/structure/param_table.hpp"
 
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -52,7 +53,8 @@ private:
   Membrane<Dim> membrane_;
   std::vector<std::unique_ptr<ForceTerm<Dim>>> terms_;
   std::vector<std::vector<GhostHinge<Dim>>> clamps_;
-  std::vector<std::string> clamped_; ///< the clamped patches' names
+  /// clamped sites (2D: the end node twice; 3D: the boundary edge's nodes) -> the patch
+  std::map<std::pair<int, int>, std::string> clamped_;
   std::vector<VecD> external_;
 };
 

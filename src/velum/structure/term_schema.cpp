@@ -36,9 +36,10 @@ config::Section force_schema() {
       "Young's modulus, with h and b: EI = E b h³/12");
   angle.add_float("h").at_least(0).default_value(0.0).unit("m").doc("thickness");
   angle.add_float("b").greater_than(0).default_value(1.0).unit("m").doc("span width");
-  angle.add_choice("kb_from", {"cantilever", "segment"})
-      .default_value("cantilever")
-      .doc("kb from EI: thesis eq. 4.1 or EI/Δs");
+  angle.add_choice("kb_from", {"segment", "cantilever"})
+      .default_value("segment")
+      .doc("kb from EI: EI/Δs (the discrete curvature energy), or thesis eq. 4.1, the "
+           "calibration of a tip-loaded chain with two pinned nodes (pin_two_rows)");
   angle.add_bool("straight")
       .default_value(false)
       .doc("rest angle 0 instead of the rest shape's angle");

@@ -54,7 +54,10 @@ mass = {{ total = 1.0 }}
   opt.f_ref = 1.0;
   opt.tol = 1e-7;
   auto* load = dynamic_cast<structure::PointLoad<2>*>(m.model().terms()[2].get());
-  EXPECT_NE(load, nullptr);
+  if (load == nullptr) {
+    ADD_FAILURE() << "the third force term is not load/point";
+    return std::nan("");
+  }
   for (int k = 1; k <= 4; ++k) { // load steps to alpha = P L^2 / EI = 1
     load->set_force(Vec2{{0.0, -0.25 * k}});
     const auto r = structure::solve_static(m.model(), opt);

@@ -5,6 +5,7 @@
 #include "velum/core/error.hpp"
 #include "velum/mesh/generators.hpp"
 #include "velum/structure/elastica.hpp"
+#include "velum/structure/forces/bending.hpp"
 #include "velum/structure/model.hpp"
 #include "velum/structure/static_solver.hpp"
 
@@ -107,6 +108,64 @@ TEST(Clamp, RefusesPatchesWithoutATangentToHold) {
   EXPECT_THROW(plate.clamp_patch("corner"), Error); // one node
   line.clamp_patch("leading_edge");
   EXPECT_THROW(line.clamp_patch("leading_edge"), Error); // twice
+  EXPECT_THROW(line.clamp_patch("start"), Error);        // an alias of the same node
+  Model<3> sides(Membrane<3>(r.topology, r.points));
+  sides.clamp_patch("left");
+  EXPECT_THROW(sides.clamp_patch("leading_edge"), Error); // an alias of the same edges
+}
+
+TEST(Clamp, GhostHingesAreForceFreeOnCurvedRestShapes) {
+  // The ghost continues the rest tangent, so it is force-free whatever the rest curvature.
+  auto l = mesh::line(9, {{0.0, 0.0}}, {{1.0, 0.0}});
+  std::vector<Vec2> arc;
+  for (int i = 0; i < 9; ++i) arc.push_back(Vec2{{std::sin(0.1 * i), 1.0 - std::cos(0.1 * i)}});
+  auto r = mesh::rectangle(4, 3, {{0.0, 0.0, 0.0}}, {{1.0, 0.0, 0.0}}, {{0.0, 1.0, 0.0}});
+  std::vector<Vec3> cyl;
+  for (const auto& p : r.points) cyl.push_back(Vec3{{std::sin(p[0]), p[1], 1.0 - std::cos(p[0])}});
+  for (double straight : {0.0, 1.0}) {
+    Model<2> m2(Membrane<2>(l.topology, arc));
+    m2.add("bend/angle", {{"EI", 1.0}, {"straight", straight}});
+    m2.clamp_patch("leading_edge");
+    Model<3> m3(Membrane<3>(r.topology, cyl));
+    m3.add("bend/dihedral", {{"B", 1.0}, {"flat", straight}});
+    m3.clamp_patch("left");
+    std::vector<Vec2> f2(arc.size());
+    std::vector<Vec3> f3(cyl.size());
+    m2.terms().back()->add_forces(arc, f2);
+    m3.terms().back()->add_forces(cyl, f3);
+    for (const auto& v : f2) EXPECT_LT(norm(v), 1e-14);
+    for (const auto& v : f3) EXPECT_LT(norm(v), 1e-14);
+  }
+}
+
+TEST(Clamp, GhostHingesTakeTheStiffnessOfTheTermsRule) {
+  // Uniform meshes: the ghost hinge's k_b is that of an interior hinge of the same shape.
+  auto l = mesh::line(5, {{0.0, 0.0}}, {{1.0, 0.0}});
+  for (const char* rule : {"segment", "cantilever"}) {
+    Model<2> m(Membrane<2>(l.topology, l.points));
+    auto& bend = dynamic_cast<BendAngle&>(
+        m.add("bend/angle", {{"EI", 0.7}, {"kb_from", std::string(rule)}}));
+    m.clamp_patch("leading_edge");
+    const auto& ghost = dynamic_cast<const MirrorClamp<2>&>(*m.terms().back());
+    ASSERT_EQ(ghost.hinges().size(), 1u);
+    EXPECT_DOUBLE_EQ(ghost.hinges()[0].kb, bend.stiffness().front()) << rule;
+  }
+  // Square cells of side s: |e|^2/(A1 + A2) = 1 at the clamped edge (A1 + A2 = 2 s^2/2).
+  auto r = mesh::rectangle(4, 4, {{0.0, 0.0, 0.0}}, {{1.0, 0.0, 0.0}}, {{0.0, 1.0, 0.0}});
+  const double B = 0.3;
+  const std::vector<std::pair<ParamTable, double>> rules = {
+      {{{"B", B}, {"kb_from", std::string("plate")}, {"plate_factor", 1.5}}, 1.5 * B},
+      {{{"B", B}, {"kb_from", std::string("sphere")}}, 3.0 * B},
+      {{{"B", B}, {"kb_from", std::string("fedosov")}}, 2.0 * B / std::sqrt(3.0)},
+      {{{"kb", 0.9}}, 0.9}};
+  for (const auto& [params, kb] : rules) {
+    Model<3> m(Membrane<3>(r.topology, r.points));
+    m.add("bend/dihedral", params);
+    m.clamp_patch("left");
+    const auto& ghost = dynamic_cast<const MirrorClamp<3>&>(*m.terms().back());
+    ASSERT_EQ(ghost.hinges().size(), 4u);
+    for (const auto& g : ghost.hinges()) EXPECT_NEAR(g.kb, kb, 1e-12 * kb);
+  }
 }
 
 // The user-level cantilever: a line from (0, 0) to (L, 0), bend/angle with EI and

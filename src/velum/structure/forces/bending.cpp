@@ -43,14 +43,14 @@ BendAngleParams BendAngleParams::from(const ParamTable& t) {
   p.h = t.number("h", 0.0);
   p.b = t.number("b", 1.0);
   p.straight = t.number("straight", 0.0) != 0.0;
-  const std::string from = t.text("kb_from", "cantilever");
+  const std::string from = t.text("kb_from", "segment");
   if (from == "cantilever")
     p.kb_from = AngleStiffness::cantilever;
   else if (from == "segment")
     p.kb_from = AngleStiffness::segment;
   else
-    throw Error(fmt::format("{}key 'kb_from' = '{}': expected 'cantilever' (thesis eq. 4.1) or "
-                            "'segment' (EI/ds)",
+    throw Error(fmt::format("{}key 'kb_from' = '{}': expected 'segment' (EI/ds) or "
+                            "'cantilever' (thesis eq. 4.1)",
                             w, from));
   VELUM_CHECK(p.kb >= 0.0, "{}key 'kb' = {}: expected a bending constant > 0 [N m]", w, p.kb);
   VELUM_CHECK(p.EI >= 0.0, "{}key 'EI' = {}: expected a bending stiffness > 0 [N m^2]", w, p.EI);

@@ -15,8 +15,10 @@ namespace velum::structure {
 /// How k_b is obtained for `bend/angle` when `kb` is not given.
 enum class AngleStiffness {
   given,      ///< kb [N m] as given
-  cantilever, ///< k_b = EI/L n(2n+1)/(2(n+1)), n = nodes - 2, L = rest length (thesis 4.1)
-  segment,    ///< k_b = EI/ds per hinge, ds = mean rest length of its two edges
+  cantilever, ///< k_b = EI/L n(2n+1)/(2(n+1)), n = nodes - 2, L = rest length (thesis 4.1);
+              ///< exact for a tip load with two pinned nodes only (pin_two_rows), first order
+              ///< with the clamp (S.28)
+  segment,    ///< k_b = EI/ds per hinge, ds = mean rest length of its two edges (default)
 };
 
 /// Parameters of `bend/angle` (2D), energy W^F or W^L on the signed turning angle (3.19).
@@ -28,7 +30,7 @@ struct BendAngleParams {
   double E = 0.0;                         ///< Young's modulus [Pa] (with h, b: EI = E b h^3/12)
   double h = 0.0;                         ///< thickness [m]
   double b = 1.0;                         ///< span width [m], > 0
-  AngleStiffness kb_from = AngleStiffness::cantilever; ///< "cantilever" | "segment" (with EI)
+  AngleStiffness kb_from = AngleStiffness::segment; ///< "segment" | "cantilever" (with EI)
   bool straight = false; ///< rest angle 0 (straight) instead of the rest shape's angle
   static const std::vector<std::string>& keys();
   static BendAngleParams from(const ParamTable& t);
