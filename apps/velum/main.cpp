@@ -1,12 +1,15 @@
 // The `velum` command line: parsing only; each verb is a library function (velum::sim).
 #include "velum/core/cpu_check.hpp"
 #include "velum/core/error.hpp"
+#include "velum/core/strings.hpp"
 #include "velum/core/version.hpp"
 #include "velum/sim/commands.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <fmt/format.h>
 #include <iostream>
+#include <new>
 
 int main(int argc, char** argv) {
   CLI::App app{"Velum: fluid-structure interaction of thin flexible membranes"};
@@ -20,7 +23,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("-o,--out", run.out_dir, "Output folder (default: out/<case name>)");
   run_cmd->add_option("--set", run.overrides, "Override a case key: key=value (repeatable)");
   run_cmd->add_option("--threads", run.threads, "Threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096).description("0 (all cores) to 4096"));
+  run_cmd->add_flag("--overwrite", run.overwrite,
+                    "Delete the outputs of an earlier run in the output folder first (a fresh "
+                    "run into such a folder is refused without it)");
   run_cmd
       ->add_option("--restart", run.restart,
                    "Continue from a checkpoint (OUT/checkpoint_NNNNN); outputs go to its folder")
@@ -68,6 +74,19 @@ int main(int argc, char** argv) {
   auto* doc_cmd = app.add_subcommand("config-doc", "Print the case-file reference (Markdown)");
   auto* ver_cmd = app.add_subcommand("version", "Print version, git hash and build type");
 
+  // An unknown verb ("velum runn"): CLI11 would only say that a subcommand is required.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> verbs;
+    for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      verbs.push_back(sub->get_name());
+    if (std::find(verbs.begin(), verbs.end(), argv[1]) == verbs.end()) {
+      const std::string hint = velum::did_you_mean(argv[1], verbs);
+      fmt::print(stderr, "velum: unknown command '{}'{}; commands: {} (velum --help)\n", argv[1],
+                 hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
+                 velum::join(verbs));
+      return 2;
+    }
+  }
   CLI11_PARSE(app, argc, argv);
   try {
     // On a CPU without the build's extensions the start-up check of core/cpu_check.cpp has
@@ -88,6 +107,11 @@ int main(int argc, char** argv) {
     }
   } catch (const velum::Error& e) {
     fmt::print(stderr, "velum: error: {}\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "velum: error: out of memory: the case needs more memory than this machine "
+                       "gives it; use fewer cells or nodes (velum check estimates the fluid grid "
+                       "and generated meshes)\n");
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "velum: unexpected error: {}\n", e.what());

@@ -346,6 +346,12 @@ std::string trim(std::string_view s) {
 
 void Validator::apply_override(toml::table& root, const std::string& expr) {
   const std::string where = "--set " + expr;
+  if (std::any_of(expr.begin(), expr.end(),
+                  [](unsigned char c) { return c < 0x20 && c != '\t'; })) {
+    // "a=1\nb=2" would parse as two keys and drop or smuggle the second: one --set per key.
+    problem(where, "a line break or control character in --set: give one key=value per --set");
+    return;
+  }
   const auto eq = expr.find('=');
   if (eq == std::string::npos) {
     problem(where, "expected key=value, e.g. --set fluid.nu=0.01");

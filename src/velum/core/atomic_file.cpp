@@ -9,6 +9,12 @@
 
 namespace velum {
 
+std::string write_failure(const std::filesystem::path& path, int error_number) {
+  return fmt::format("writing '{}' failed: {} (disk full, quota exceeded, or beyond the file-size "
+                     "limit of `ulimit -f`?)",
+                     path.string(), error_number != 0 ? std::strerror(error_number) : "I/O error");
+}
+
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write, bool binary) {
   namespace fs = std::filesystem;
@@ -17,12 +23,24 @@ void write_file_atomically(const std::filesystem::path& path,
     std::ofstream out(tmp, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
     VELUM_CHECK(out.good(), "cannot write '{}': {} (is the output folder writable?)", path.string(),
                 std::strerror(errno));
-    write(out);
-    out.flush();
-    if (!out.good()) {
+    // The temporary file goes on every failure path, a throwing writer's included.
+    auto discard = [&] {
+      out.close();
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw Error(fmt::format("writing '{}' failed (disk full or quota exceeded?)", path.string()));
+    };
+    errno = 0;
+    try {
+      write(out);
+      out.flush();
+    } catch (...) {
+      discard();
+      throw;
+    }
+    if (!out.good()) {
+      const int e = errno;
+      discard();
+      throw Error(write_failure(path, e));
     }
   }
   std::error_code ec;

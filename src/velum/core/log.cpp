@@ -44,6 +44,18 @@ void remove_log_files() {
       [&](const std::shared_ptr<spdlog::logger>& l) { std::erase_if(l->sinks(), is_file); });
 }
 
+void log_to_files(const std::string& module, const std::string& message) {
+  std::lock_guard lock(log_mutex());
+  std::vector<spdlog::sink_ptr> files;
+  for (const auto& s : sinks())
+    if (std::dynamic_pointer_cast<spdlog::sinks::basic_file_sink_mt>(s)) files.push_back(s);
+  if (files.empty()) return;
+  spdlog::logger l(module, files.begin(), files.end()); // not registered: this call only
+  l.set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%n] %l: %v");
+  l.error("{}", message);
+  l.flush();
+}
+
 void set_log_level(const std::string& level) {
   spdlog::set_level(spdlog::level::from_str(level));
 }

@@ -1,5 +1,7 @@
 #include "velum/fluid/fluid_schema.hpp"
 
+#include "velum/core/memory.hpp"
+
 #include <fmt/format.h>
 
 namespace velum::fluid {
@@ -131,6 +133,13 @@ config::Section fluid_schema() {
   return s;
 }
 
+double grid_bytes_per_cell(int dim) {
+  // Peak resident memory of `velum run` per cell, measured (GNU time, one step, one thread,
+  // 1000² vs 2000² and 64³ vs 128³, both viscous solvers): 176 B (2D), 260-286 B (3D: adi,
+  // exact); rounded up.
+  return dim == 2 ? 180.0 : 300.0;
+}
+
 template <int Dim>
 GridSpec<Dim> grid_from_config(const config::Node& fluid) {
   const config::Node& g = fluid["grid"];
@@ -143,11 +152,20 @@ GridSpec<Dim> grid_from_config(const config::Node& fluid) {
     g.fail("length", fmt::format("needs {} values (one per axis) in a {}D case", Dim, Dim));
   std::array<int, Dim> n{};
   Vec<Dim> L, x0{};
+  double n_cells = 1.0;
   for (int d = 0; d < Dim; ++d) {
     n[d] = cells[static_cast<std::size_t>(d)];
     L[d] = length[static_cast<std::size_t>(d)];
     if (L[d] <= 0) g.fail("length", "every length must be > 0");
+    n_cells *= n[d];
   }
+  // Refused before anything is allocated (velum check never allocates the fluid at all).
+  const double bytes = n_cells * grid_bytes_per_cell(Dim);
+  if (const std::string s =
+          memory_shortfall(bytes, fmt::format("{:.4g} cells × {:g} bytes per cell", n_cells,
+                                              grid_bytes_per_cell(Dim)));
+      !s.empty())
+    g.fail("cells", "the fluid grid " + s + "; use fewer cells");
   if (g.has("origin")) x0 = vec_of<Dim>(g, "origin");
   GridSpec<Dim> spec = GridSpec<Dim>::box(n, L, x0);
   const config::Node& bc = fluid["bc"];

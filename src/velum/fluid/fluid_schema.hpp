@@ -16,8 +16,12 @@ inline bool has_fluid(const config::Node& fluid) {
   return fluid["grid"].has("cells");
 }
 
+/// Estimated bytes per grid cell of a run (fields, solvers, outputs), for the memory check.
+double grid_bytes_per_cell(int dim);
+
 /// GridSpec from a validated `[fluid]` table; axis counts and BC pairings are checked here and
-/// reported at their keys.
+/// reported at their keys, and so is a grid that needs more memory than is
+/// available (grid_bytes_per_cell, core/memory.hpp).
 template <int Dim>
 GridSpec<Dim> grid_from_config(const config::Node& fluid);
 

@@ -85,6 +85,11 @@ void write_mesh(const std::filesystem::path& path, const mesh::Mesh<Dim>& mesh,
 template <int Dim>
 MeshFile<Dim> read_mesh_file(const std::filesystem::path& path,
                              const std::filesystem::path& patch_path) {
+  std::error_code ec;
+  VELUM_CHECK(!std::filesystem::is_directory(path, ec),
+              "cannot read mesh '{}': it is a folder, not a mesh file", path.string());
+  VELUM_CHECK(patch_path.empty() || !std::filesystem::is_directory(patch_path, ec),
+              "cannot read patch file '{}': it is a folder, not a patch file", patch_path.string());
   const std::string ext = extension_of(path);
   if (ext == ".vtk") return read_vtk_legacy<Dim>(path, patch_path);
   if (ext == ".vtu") return read_vtu<Dim>(path, patch_path);

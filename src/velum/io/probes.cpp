@@ -82,9 +82,10 @@ void ProbeWriter::write_row(const std::vector<double>& values) {
       line += fmt::format("{:.17g}", v);
   }
   line += '\n';
+  errno = 0;
   out_.write(line.data(), static_cast<std::streamsize>(line.size()));
   out_.flush();
-  VELUM_CHECK(out_.good(), "writing a row to '{}' failed (disk full?)", path_.string());
+  if (!out_.good()) throw Error(write_failure(path_, errno));
   ++n_rows_;
 }
 

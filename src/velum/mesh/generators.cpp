@@ -4,6 +4,7 @@
 #include "velum/core/strings.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <unordered_map>
 
@@ -46,12 +47,19 @@ Mesh<2> circle(int n_nodes, const Vec2& centre, double radius) {
   return m;
 }
 
+std::int64_t rectangle_nodes(std::int64_t nx, std::int64_t ny, Split split) {
+  return (nx + 1) * (ny + 1) + (split == Split::four ? nx * ny : 0);
+}
+
 Mesh<3> rectangle(int nx, int ny, const Vec3& origin, const Vec3& edge_u, const Vec3& edge_v,
                   Split split) {
   VELUM_CHECK(nx >= 1 && ny >= 1, "rectangle: needs at least 1 x 1 cells (got {} x {})", nx, ny);
   const double area = norm(cross(edge_u, edge_v));
   VELUM_CHECK(std::isfinite(area) && area > 1e-12 * norm(edge_u) * norm(edge_v) && area > 0.0,
               "rectangle: edge_u and edge_v must be non-zero and not parallel");
+  VELUM_CHECK(rectangle_nodes(nx, ny, split) <= std::numeric_limits<int>::max(),
+              "rectangle: {} x {} cells make {} nodes, more than a mesh can index ({})", nx, ny,
+              rectangle_nodes(nx, ny, split), std::numeric_limits<int>::max());
   const int n_grid = (nx + 1) * (ny + 1);
   const int n_nodes = split == Split::four ? n_grid + nx * ny : n_grid;
   auto node = [nx](int i, int j) { return i + j * (nx + 1); };
@@ -62,7 +70,8 @@ Mesh<3> rectangle(int nx, int ny, const Vec3& origin, const Vec3& edge_u, const 
       m.points[static_cast<std::size_t>(node(i, j))] =
           origin + (static_cast<double>(i) / nx) * edge_u + (static_cast<double>(j) / ny) * edge_v;
   std::vector<Topology<3>::Cell> cells;
-  cells.reserve(static_cast<std::size_t>(nx * ny * (split == Split::four ? 4 : 2)));
+  cells.reserve(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) *
+                (split == Split::four ? 4u : 2u));
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const int p00 = node(i, j), p10 = node(i + 1, j), p11 = node(i + 1, j + 1),

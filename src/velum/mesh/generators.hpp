@@ -15,6 +15,8 @@
 ///  - icosphere: closed, every triangle counter-clockwise seen from outside (outward normals).
 #include "velum/mesh/mesh.hpp"
 
+#include <cstdint>
+
 namespace velum::mesh {
 
 /// How each rectangular cell of rectangle() is split (thesis fig. 3.6b/c).
@@ -42,6 +44,16 @@ Mesh<3> rectangle(int nx, int ny, const Vec3& origin, const Vec3& edge_u, const 
 /// A sphere from an icosahedron subdivided `level` >= 0 times (each triangle into four), nodes
 /// projected onto the sphere. 10*4^level + 2 nodes, 20*4^level triangles, outward normals.
 Mesh<3> icosphere(int level, const Vec3& centre, double radius);
+
+/// Nodes rectangle() makes for nx × ny cells, in 64 bits (nx, ny up to the int range).
+std::int64_t rectangle_nodes(std::int64_t nx, std::int64_t ny, Split split);
+
+/// Peak resident bytes per node of generating a mesh and writing it (`velum mesh`), measured
+/// with GNU time at 10^5 vs 10^6 line nodes and 300² vs 1000² rectangle cells: 304 B (2D),
+/// 704 B (3D); rounded up.
+inline double mesh_bytes_per_node(int dim) {
+  return dim == 2 ? 320.0 : 750.0;
+}
 
 /// "two" / "four" -> Split; anything else throws velum::Error with a did-you-mean.
 Split parse_split(const std::string& name);

@@ -2,7 +2,10 @@
 
 #include "velum/core/error.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <fmt/ranges.h>
+#include <numeric>
 #include <set>
 
 namespace velum::mesh {
@@ -18,6 +21,30 @@ void check_mesh(const Mesh<Dim>& mesh, const std::string& what) {
       VELUM_CHECK(std::isfinite(mesh.points[i][d]),
                   "{}: point {} has a non-finite coordinate ({} = {})", what, i, "xyz"[d],
                   mesh.points[i][d]);
+}
+
+template <int Dim>
+void check_geometry(const Mesh<Dim>& mesh, const std::string& what) {
+  check_mesh(mesh, what);
+  const auto& x = mesh.points;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int d = 0; d < Dim; ++d)
+      VELUM_CHECK(std::abs(x[i][d]) <= kMaxCoordinate,
+                  "{}: node {} has {} = {:g} m, beyond ±{:g} m (a unit or exponent typo?)", what, i,
+                  "xyz"[d], x[i][d], kMaxCoordinate);
+  // Exact duplicates: neighbours in lexicographic order.
+  std::vector<int> order(x.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto at = [&](int i) { return x[static_cast<std::size_t>(i)].v; };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return at(a) < at(b); });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (at(order[k - 1]) == at(order[k])) {
+      const int a = std::min(order[k - 1], order[k]), b = std::max(order[k - 1], order[k]);
+      throw Error(fmt::format("{}: nodes {} and {} are at the same position {}; every node needs "
+                              "its own place (to close a curve, connect its last cell to node "
+                              "{} instead of repeating it)",
+                              what, a, b, fmt::join(at(a), ", "), a));
+    }
 }
 
 template <int Dim>
@@ -82,6 +109,8 @@ template struct Mesh<2>;
 template struct Mesh<3>;
 template void check_mesh(const Mesh<2>&, const std::string&);
 template void check_mesh(const Mesh<3>&, const std::string&);
+template void check_geometry(const Mesh<2>&, const std::string&);
+template void check_geometry(const Mesh<3>&, const std::string&);
 template std::vector<Mesh<2>> replicate(const Mesh<2>&, int, const Vec<2>&);
 template std::vector<Mesh<3>> replicate(const Mesh<3>&, int, const Vec<3>&);
 template std::size_t memory_bytes(const std::vector<Mesh<2>>&);

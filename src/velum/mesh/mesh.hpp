@@ -32,6 +32,16 @@ struct Mesh {
 template <int Dim>
 void check_mesh(const Mesh<Dim>& mesh, const std::string& what = "mesh");
 
+/// Coordinates beyond this magnitude [m] are refused by check_geometry(): squared distances of
+/// such points overflow or lose every digit of the mesh spacing.
+inline constexpr double kMaxCoordinate = 1e15;
+
+/// Throws velum::Error naming `what`, the node(s) and the value for geometry no membrane or body
+/// can use: a coordinate beyond ±kMaxCoordinate, or two nodes at the same position (which a
+/// zero-length edge is). O(n log n).
+template <int Dim>
+void check_geometry(const Mesh<Dim>& mesh, const std::string& what = "mesh");
+
 /// `n` meshes that all share `mesh.topology` (no connectivity is copied); copy k has its points
 /// shifted by k * offset. n >= 1.
 template <int Dim>

@@ -320,12 +320,12 @@ void write_checkpoint(std::ostream& os, const Checkpoint& ck, const std::string&
   // held in memory (for a 3D run it is as large as the fluid state, which the checkpoint's
   // arrays already copy).
   StreamSink out{os};
+  errno = 0;
   emit_checkpoint(ck, out);
   os.flush();
-  VELUM_CHECK(os.good(),
-              "writing checkpoint '{}' failed (disk full or quota exceeded?); free space and "
-              "resume from the previous checkpoint",
-              name);
+  if (!os.good())
+    throw Error(write_failure(name, errno) +
+                "; free space and resume from the previous checkpoint");
 }
 
 void write_checkpoint(const fs::path& path, const Checkpoint& ck) {

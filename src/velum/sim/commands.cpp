@@ -4,6 +4,8 @@
 #include "velum/core/atomic_file.hpp"
 #include "velum/core/error.hpp"
 #include "velum/core/log.hpp"
+#include "velum/core/memory.hpp"
+#include "velum/core/output_dir.hpp"
 #include "velum/core/strings.hpp"
 #include "velum/io/mesh_io.hpp"
 #include "velum/mesh/generators.hpp"
@@ -78,8 +80,13 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
+std::vector<fs::path> earlier_outputs(const fs::path& out, bool overwrite);
+Outcome run_in(const RunOptions& opt, const config::Node& c, const Checkpoint* ck,
+               std::uint64_t hash, const fs::path& out, const std::vector<fs::path>& removed);
+
 // One run: a fresh start or a restart.
 Outcome run_single(const RunOptions& opt) {
+  set_interrupt_mode(InterruptMode::exit_now); // until the time loop starts: nothing to save
   std::unique_ptr<Checkpoint> ck;
   if (!opt.restart.empty()) ck = std::make_unique<Checkpoint>(read_checkpoint(opt.restart));
   const config::Node c = load_case(opt.case_file, opt.overrides);
@@ -99,10 +106,44 @@ Outcome run_single(const RunOptions& opt) {
   if (out.empty())
     out = ck ? fs::absolute(opt.restart).parent_path() : fs::path("out") / opt.case_file.stem();
   ensure_writable_directory(out);
+  const OutputLock lock(out); // a second run into `out` is refused while this one lives
+  std::vector<fs::path> earlier;
+  if (!ck) earlier = earlier_outputs(out, opt.overwrite);
   add_log_file((out / "log.txt").string(), static_cast<bool>(ck));
   struct LogGuard {
     ~LogGuard() { remove_log_files(); }
   } log_guard;
+  try {
+    return run_in(opt, c, ck.get(), hash, out, earlier);
+  } catch (const std::exception& e) {
+    log_to_files("sim", e.what()); // the app prints it on stderr; log.txt keeps it too
+    throw;
+  }
+}
+
+// The outputs of an earlier run in `out` that a fresh run would mix with: refused, or with
+// --overwrite deleted (and returned, to be logged).
+std::vector<fs::path> earlier_outputs(const fs::path& out, bool overwrite) {
+  std::vector<fs::path> files = run_outputs(out);
+  if (!holds_results(files)) return {};
+  if (!overwrite)
+    throw Error(fmt::format("output folder '{}' holds the outputs of an earlier run ({}); a new "
+                            "run would mix with them. Add --overwrite to delete them first, "
+                            "choose another folder with -o, or continue that run with --restart",
+                            out.string(), list_names(files)));
+  for (const auto& f : files) {
+    std::error_code ec;
+    fs::remove(f, ec);
+    VELUM_CHECK(!ec, "--overwrite: cannot delete '{}': {}", f.string(), ec.message());
+  }
+  return files;
+}
+
+Outcome run_in(const RunOptions& opt, const config::Node& c, const Checkpoint* ck,
+               std::uint64_t hash, const fs::path& out, const std::vector<fs::path>& removed) {
+  if (!removed.empty())
+    logger("sim")->info("--overwrite: deleted {} file(s) of an earlier run from {}: {}",
+                        removed.size(), out.string(), list_names(removed, removed.size()));
   c.write_resolved(out / "case.resolved.toml");
 #ifdef _OPENMP
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
@@ -120,7 +161,7 @@ Outcome run_single(const RunOptions& opt) {
                 "is exact to round-off but not bit for bit (use --threads {})",
                 it->second, threads, it->second);
   }
-  const RunControl ctl{hash, ck.get(), threads};
+  const RunControl ctl{hash, ck, threads};
   const int dim = c.get<int>("dimension");
   Outcome o = dim == 2 ? run_dim<2>(c, opt, out, ctl) : run_dim<3>(c, opt, out, ctl);
   log->info("outputs in {} (open the .pvd files in ParaView)", fs::absolute(out).string());
@@ -152,6 +193,7 @@ int run_sweep(const RunOptions& opt) {
   }
   const fs::path base = opt.out_dir.empty() ? fs::path("out") / opt.case_file.stem() : opt.out_dir;
   ensure_writable_directory(base);
+  const OutputLock lock(base);    // one sweep per folder (sweep.csv)
   std::vector<std::string> names; // metric columns, in order of first appearance
   std::vector<std::vector<std::string>> rows;
   int failed = 0;
@@ -172,12 +214,20 @@ int run_sweep(const RunOptions& opt) {
     }
     write_text_atomically(base / "sweep.csv", text);
   };
-  for (const auto& v : values) {
+  auto folder_of = [&](const std::string& v) {
     std::string folder = key + "=" + v;
     for (char& ch : folder)
       if (!std::isalnum(static_cast<unsigned char>(ch)) &&
           std::string_view("._=+-").find(ch) == std::string_view::npos)
         ch = '_';
+    return folder;
+  };
+  // Earlier outputs in any case's folder: refused before running any (unless --overwrite).
+  if (!opt.overwrite)
+    for (const auto& v : values)
+      if (fs::is_directory(base / folder_of(v))) (void)earlier_outputs(base / folder_of(v), false);
+  for (const auto& v : values) {
+    const std::string folder = folder_of(v);
     RunOptions o = opt;
     o.sweep.clear();
     o.out_dir = base / folder;
@@ -270,14 +320,15 @@ int run_case(const RunOptions& opt) {
 int check_case(const fs::path& file, const std::vector<std::string>& overrides) {
   const config::Node c = load_case(file, overrides);
   const int dim = c.get<int>("dimension");
-  // Build everything (meshes, terms, patches, probes) so cross-key problems show up too.
+  // Build everything but the fluid solver's arrays (meshes, terms, patches, markers, probes) so
+  // cross-key problems show up too; the grid's memory is estimated, not allocated.
   std::size_t n_membranes = 0, n_probes = 0;
   if (dim == 2) {
-    Simulation<2> sim(c, case_dir(file));
+    Simulation<2> sim(c, case_dir(file), Build::check);
     n_membranes = sim.membranes().size();
     n_probes = sim.probes().size();
   } else {
-    Simulation<3> sim(c, case_dir(file));
+    Simulation<3> sim(c, case_dir(file), Build::check);
     n_membranes = sim.membranes().size();
     n_probes = sim.probes().size();
   }
@@ -291,6 +342,22 @@ std::string config_doc() {
 }
 
 int write_mesh(const MeshOptions& o) {
+  // Refused before anything is allocated: the nodes the generator would make.
+  const bool surface = o.kind == "rectangle" || o.kind == "icosphere";
+  const double nodes =
+      o.kind == "rectangle"
+          ? static_cast<double>(mesh::rectangle_nodes(o.n, o.m, mesh::parse_split(o.split)))
+      : o.kind == "icosphere" ? 10.0 * std::pow(4.0, std::min(o.level, 9)) + 2.0
+                              : static_cast<double>(o.n);
+  const double per_node = mesh::mesh_bytes_per_node(surface ? 3 : 2);
+  if (const std::string s = memory_shortfall(
+          nodes * per_node, fmt::format("{:.4g} nodes × {:g} bytes per node", nodes, per_node));
+      !s.empty())
+    throw Error(fmt::format("velum mesh {} {}: the mesh {}; use fewer nodes", o.kind,
+                            o.kind == "rectangle"   ? fmt::format("-n {} -m {}", o.n, o.m)
+                            : o.kind == "icosphere" ? fmt::format("--level {}", o.level)
+                                                    : fmt::format("-n {}", o.n),
+                            s));
   const double a = o.angle_deg * M_PI / 180.0;
   const double ca = std::cos(a), sa = std::sin(a);
   if (o.kind == "line") {

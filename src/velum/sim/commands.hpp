@@ -19,6 +19,9 @@ struct RunOptions {
   /// "key=v1,v2,...": one run per value into OUT/key=v/, summaries collected in OUT/sweep.csv.
   /// Commas inside brackets belong to the value (key=[1,2],[3,4]).
   std::string sweep;
+  /// A fresh run into a folder that holds an earlier run's outputs deletes them first (and logs
+  /// which); without it such a run is refused.
+  bool overwrite = false;
 };
 
 /// `velum run`: validates the case, runs it (or continues it from opt.restart, or sweeps a key),

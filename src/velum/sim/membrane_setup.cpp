@@ -1,5 +1,6 @@
 #include "velum/sim/membrane_setup.hpp"
 
+#include "velum/core/memory.hpp"
 #include "velum/io/mesh_io.hpp"
 #include "velum/mesh/generators.hpp"
 #include "velum/structure/term_schema.hpp"
@@ -10,31 +11,43 @@
 
 namespace velum::sim {
 
-template <int Dim>
-mesh::Mesh<Dim> make_mesh(const config::Node& m, const std::filesystem::path& case_dir) {
-  const std::string kind = m.get<std::string>("kind");
+namespace {
 
-  if (kind == "file") {
-    std::filesystem::path p = m.get<std::string>("path");
-    if (p.is_relative()) p = case_dir / p;
-    std::filesystem::path patches = m.get<std::string>("patches");
-    if (!patches.empty() && patches.is_relative()) patches = case_dir / patches;
-    try {
-      return io::read_mesh<Dim>(p, patches);
-    } catch (const Error& e) {
-      m.fail("path", e.what());
-    }
-  }
+// Nodes the generator of mesh table `m` makes (0 for a file: its size is the file's).
+double generated_nodes(const config::Node& m, const std::string& kind) {
+  if (kind == "line" || kind == "circle") return static_cast<double>(m.get<int>("n_nodes"));
+  if (kind == "rectangle")
+    return static_cast<double>(mesh::rectangle_nodes(
+        m.get<int>("nx"), m.get<int>("ny"), mesh::parse_split(m.get<std::string>("split"))));
+  if (kind == "icosphere") return 10.0 * std::pow(4.0, m.get<int>("level")) + 2.0;
+  return 0.0;
+}
+
+// The key of mesh table `m` that sets its size, for messages.
+const char* size_key(const std::string& kind) {
+  return kind == "rectangle" ? "nx" : kind == "icosphere" ? "level" : "n_nodes";
+}
+
+template <int Dim>
+mesh::Mesh<Dim> generate(const config::Node& m, const std::string& kind) {
   if constexpr (Dim == 2) {
-    if (kind == "line")
-      return mesh::line(m.get<int>("n_nodes"), m.get<Vec2>("start"), m.get<Vec2>("end"));
+    if (kind == "line") {
+      const Vec2 a = m.get<Vec2>("start"), b = m.get<Vec2>("end");
+      if (a == b) m.fail("end", "a line needs end != start");
+      return mesh::line(m.get<int>("n_nodes"), a, b);
+    }
     if (kind == "circle")
       return mesh::circle(m.get<int>("n_nodes"), m.get<Vec2>("centre"), m.get<double>("radius"));
   } else {
-    if (kind == "rectangle")
-      return mesh::rectangle(m.get<int>("nx"), m.get<int>("ny"), m.get<Vec3>("origin"),
-                             m.get<Vec3>("edge_u"), m.get<Vec3>("edge_v"),
-                             mesh::parse_split(m.get<std::string>("split")));
+    if (kind == "rectangle") {
+      try {
+        return mesh::rectangle(m.get<int>("nx"), m.get<int>("ny"), m.get<Vec3>("origin"),
+                               m.get<Vec3>("edge_u"), m.get<Vec3>("edge_v"),
+                               mesh::parse_split(m.get<std::string>("split")));
+      } catch (const Error& e) {
+        m.fail("edge_u", e.what());
+      }
+    }
     if (kind == "icosphere")
       return mesh::icosphere(m.get<int>("level"), m.get<Vec3>("centre"), m.get<double>("radius"));
   }
@@ -42,8 +55,51 @@ mesh::Mesh<Dim> make_mesh(const config::Node& m, const std::filesystem::path& ca
                              kind, Dim == 2 ? 3 : 2, Dim));
 }
 
-template mesh::Mesh<2> make_mesh<2>(const config::Node&, const std::filesystem::path&);
-template mesh::Mesh<3> make_mesh<3>(const config::Node&, const std::filesystem::path&);
+} // namespace
+
+double membrane_bytes_per_node(int dim) {
+  // Peak resident memory of `velum run` per membrane node (mesh, model, integrator, outputs),
+  // measured with GNU time over one step: 1017 B (2D line, 10^5 vs 10^6 nodes), 1733 B (3D
+  // rectangle, 300² vs 1000² cells, two force terms); rounded up.
+  return dim == 2 ? 1100.0 : 1900.0;
+}
+
+template <int Dim>
+mesh::Mesh<Dim> make_mesh(const config::Node& m, const std::filesystem::path& case_dir,
+                          double bytes_per_node) {
+  const std::string kind = m.get<std::string>("kind");
+  if (kind == "file") {
+    std::filesystem::path p = m.get<std::string>("path");
+    if (p.is_relative()) p = case_dir / p;
+    std::filesystem::path patches = m.get<std::string>("patches");
+    if (!patches.empty() && patches.is_relative()) patches = case_dir / patches;
+    mesh::Mesh<Dim> mesh;
+    try {
+      mesh = io::read_mesh<Dim>(p, patches);
+      mesh::check_geometry(mesh, p.string());
+    } catch (const Error& e) {
+      m.fail("path", e.what());
+    }
+    return mesh;
+  }
+  // Refused before anything is allocated.
+  const double nodes = generated_nodes(m, kind);
+  if (const std::string s =
+          memory_shortfall(nodes * bytes_per_node, fmt::format("{:.4g} nodes × {:g} bytes per node",
+                                                               nodes, bytes_per_node));
+      !s.empty())
+    m.fail(size_key(kind), "the mesh " + s + "; use fewer nodes");
+  mesh::Mesh<Dim> mesh = generate<Dim>(m, kind);
+  try {
+    mesh::check_geometry(mesh, fmt::format("the {} mesh", kind));
+  } catch (const Error& e) {
+    m.fail(e.what());
+  }
+  return mesh;
+}
+
+template mesh::Mesh<2> make_mesh<2>(const config::Node&, const std::filesystem::path&, double);
+template mesh::Mesh<3> make_mesh<3>(const config::Node&, const std::filesystem::path&, double);
 
 namespace {
 
@@ -65,7 +121,15 @@ structure::MassParams mass_params(const config::Node& n) {
 
 int auto_substeps(int requested, double omega_max, double dt) {
   if (requested > 0) return requested;
-  return std::max(1, static_cast<int>(std::ceil(omega_max * dt / 1.0)));
+  const double k = std::ceil(omega_max * dt / 1.0); // in double: ω_max·dt may exceed any int
+  VELUM_CHECK(k <= kMaxAutoSubsteps,
+              "the automatic sub-cycling needs {:.3g} structural steps per time step (ω_max·dt = "
+              "{:.3g} rad with ω_max = {:.3g} rad/s, dt = {:g} s), more than {:g}: a time step "
+              "would take minutes and an interrupt would wait for it. The membrane is far too "
+              "light or too stiff for run.dt: check mass and stiffness, lower run.dt, or set "
+              "substeps explicitly",
+              k, omega_max * dt, omega_max, dt, kMaxAutoSubsteps);
+  return std::max(1, static_cast<int>(k));
 }
 
 template <int Dim>
@@ -75,15 +139,16 @@ build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
                double dt) {
   MembraneSetup<Dim> s;
   s.name = t.get<std::string>("name");
-  mesh::Mesh<Dim> mesh = make_mesh<Dim>(t["mesh"], case_dir);
+  mesh::Mesh<Dim> mesh = make_mesh<Dim>(t["mesh"], case_dir, membrane_bytes_per_node(Dim));
   // Identical mesh tables give identical connectivity: keep one copy (thesis fig. 3.7).
   const std::string key = t["mesh"].to_toml_value();
   auto [it, inserted] = topology_cache.try_emplace(key, mesh.topology);
   if (!inserted) mesh.topology = it->second;
 
   structure::Membrane<Dim> membrane(mesh.topology, mesh.points);
+  const structure::MassParams mass = mass_params(t["mass"]); // fails at its own key
   try {
-    membrane.set_masses(mass_params(t["mass"]));
+    membrane.set_masses(mass);
   } catch (const Error& e) {
     t["mass"].fail(e.what());
   }
@@ -115,8 +180,17 @@ build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
       if (!m.is_pinned(i)) m.velocities()[static_cast<std::size_t>(i)] = u;
   }
   s.integrator = t.get<std::string>("integrator");
-  s.omega_max = structure::max_frequency(model);
-  s.substeps = auto_substeps(t.get<int>("substeps"), s.omega_max, dt);
+  try {
+    s.omega_max = structure::max_frequency(model);
+  } catch (const Error& e) {
+    t.fail("force",
+           fmt::format("membrane '{}': {} (give it a spring or bending term)", s.name, e.what()));
+  }
+  try {
+    s.substeps = auto_substeps(t.get<int>("substeps"), s.omega_max, dt);
+  } catch (const Error& e) {
+    t.fail("substeps", fmt::format("membrane '{}': {}", s.name, e.what()));
+  }
   s.reference = model.membrane().positions();
   s.solver = std::make_unique<structure::SolverInterface<Dim>>(
       std::move(model),

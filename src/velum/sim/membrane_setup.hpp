@@ -2,6 +2,7 @@
 /// \file Builds membranes (mesh, masses, force terms, boundary conditions, integrator) from a
 /// validated `[[membrane]]` table; errors name the key and its file:line:column.
 #include "velum/config/node.hpp"
+#include "velum/mesh/generators.hpp"
 #include "velum/mesh/mesh.hpp"
 #include "velum/structure/integrators.hpp"
 #include "velum/structure/model.hpp"
@@ -30,13 +31,25 @@ struct MembraneSetup {
   const structure::Model<Dim>& model() const { return solver->model(); }
 };
 
+/// Estimated peak bytes per membrane node of a run, for the memory check of make_mesh().
+double membrane_bytes_per_node(int dim);
+
 /// The mesh of a validated mesh table (a generator or a file; `case_dir` resolves relative
-/// paths); a kind of the other dimension fails at `kind`, an unreadable file at `path`.
+/// paths); a kind of the other dimension fails at `kind`, an unreadable file at `path`, a
+/// generator whose estimate (`bytes_per_node` × its nodes) exceeds the available memory at its
+/// size key before anything is allocated, and geometry mesh::check_geometry() refuses at the
+/// table (generators) or `path` (files).
 template <int Dim>
-mesh::Mesh<Dim> make_mesh(const config::Node& m, const std::filesystem::path& case_dir);
+mesh::Mesh<Dim> make_mesh(const config::Node& m, const std::filesystem::path& case_dir,
+                          double bytes_per_node = mesh::mesh_bytes_per_node(Dim));
+
+/// The most structural sub-steps per time step the automatic sub-cycling chooses; above it the
+/// case is refused (a membrane far too light or stiff for run.dt).
+inline constexpr double kMaxAutoSubsteps = 1e6;
 
 /// Structural sub-steps per time step dt: the table's `substeps`, or for 0 (auto) the fewest
-/// that keep ω_max·dt/K ≤ 1, half the stability limit 2 of the symplectic integrators.
+/// that keep ω_max·dt/K ≤ 1, half the stability limit 2 of the symplectic integrators; throws
+/// velum::Error when that is more than kMaxAutoSubsteps.
 int auto_substeps(int requested, double omega_max, double dt);
 
 /// One membrane from its table, for time steps of `dt` (which sets the automatic sub-cycling).

@@ -15,6 +15,8 @@
 #include "velum/sim/signal_handler.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -85,36 +87,103 @@ ibm::ForcingParams forcing_params_from_config(const config::Node& fl) {
   return fp;
 }
 
+namespace {
+
+// A name that becomes a file name (membranes, bodies: NAME.pvd, NAME_NNNNNN.vtu) or a probe
+// column: letters, digits, '_', '-', '.', not starting with '.'.
+void check_name(const config::Node& t, const char* what) {
+  const std::string name = t.get<std::string>("name");
+  const bool ok = !name.empty() && name.size() <= 100 && name.front() != '.' &&
+                  std::all_of(name.begin(), name.end(), [](unsigned char ch) {
+                    return std::isalnum(ch) || ch == '_' || ch == '-' || ch == '.';
+                  });
+  if (!ok)
+    t.fail("name", fmt::format("a {} name names its output files: 1 to 100 letters, digits, '_', "
+                               "'-' or '.', not starting with '.'",
+                               what));
+}
+
+// A probe column prefix (probe.name) for probes.csv: no comma, quote or control character.
+void check_probe_name(const config::Node& p) {
+  const std::string name = p.get<std::string>("name");
+  if (std::any_of(name.begin(), name.end(),
+                  [](unsigned char ch) { return ch == ',' || ch == '"' || ch < 0x20; }))
+    p.fail("name", "a probe name heads a column of probes.csv: no comma, quote or line break");
+}
+
+// Keys of [fluid] the case sets (in the file or with --set) although it has no fluid grid: they
+// would be ignored without a word.
+void reject_fluid_keys_without_grid(const config::Node& n) {
+  for (const std::string& k : n.keys()) {
+    const config::Node& v = n[k];
+    if (v.is_table()) {
+      reject_fluid_keys_without_grid(v);
+    } else if (k != "enabled" && v.origin().find("(default)") == std::string::npos) {
+      n.fail(k, "the case has no fluid (fluid.grid.cells is absent), so this key would be "
+                "ignored: remove it, or give the fluid a grid");
+    }
+  }
+}
+
+// The first axis along which x lies outside a non-periodic side of the grid's domain, or -1.
 template <int Dim>
-Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& case_dir)
+int outside_axis(const fluid::GridSpec<Dim>& g, const Vec<Dim>& x) {
+  const Vec<Dim> len = g.length();
+  for (int d = 0; d < Dim; ++d)
+    if (!std::isfinite(x[d]) ||
+        (!g.periodic(d) && (x[d] < g.origin[d] || x[d] > g.origin[d] + len[d])))
+      return d;
+  return -1;
+}
+
+} // namespace
+
+template <int Dim>
+Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& case_dir,
+                            Build build)
     : case_(c) {
   std::map<std::string, std::shared_ptr<const mesh::Topology<Dim>>> topologies;
   const auto& tables = c.array("membrane");
   const config::Node& fl = c["fluid"];
-  if (fluid::has_fluid(fl)) {
+  const config::Node& run = c["run"];
+  if (run.get<double>("end_time") / run.get<double>("dt") > kMaxSteps && fl.get<double>("cfl") == 0)
+    run.fail("end_time",
+             fmt::format("run.end_time / run.dt = {:.3g} steps, more than {:g}: the "
+                         "run would not end; check both values",
+                         run.get<double>("end_time") / run.get<double>("dt"), kMaxSteps));
+  has_fluid_ = fluid::has_fluid(fl);
+  if (has_fluid_) {
     fluid::FluidParams fp = fluid::fluid_params_from_config<Dim>(fl);
-    fp.dt = c["run"].get<double>("dt");
+    fp.dt = run.get<double>("dt");
     // The direct forcing at the predictor stage reads the predictor u~.
     const ibm::ForcingParams forcing = forcing_params_from_config(fl);
     fp.store_predictor = (!tables.empty() || !c.array("body").empty()) &&
                          forcing.stage == ibm::ForcingStage::predictor &&
                          forcing.method == ibm::ForcingMethod::direct;
-    fluid_ = std::make_unique<fluid::NavierStokes<Dim>>(fluid::grid_from_config<Dim>(fl), fp);
-    const Vec<Dim> u0 = fluid::initial_velocity_from_config<Dim>(fl);
-    fluid_->set_initial([u0](const Vec<Dim>&) { return u0; });
+    grid_ = fluid::grid_from_config<Dim>(fl); // refuses a grid that cannot fit in memory
+    fluid_density_ = fp.density;
+    if (build == Build::run) {
+      fluid_ = std::make_unique<fluid::NavierStokes<Dim>>(grid_, fp);
+      const Vec<Dim> u0 = fluid::initial_velocity_from_config<Dim>(fl);
+      fluid_->set_initial([u0](const Vec<Dim>&) { return u0; });
+    }
   } else if (tables.empty()) {
     c.fail("membrane", "the case has neither a [[membrane]] nor a fluid grid (fluid.grid.cells)");
+  } else {
+    reject_fluid_keys_without_grid(fl);
   }
   std::vector<std::string> names;
   for (const config::Node& t : tables) {
-    membranes_.push_back(build_membrane<Dim>(t, case_dir, topologies, c["run"].get<double>("dt")));
+    check_name(t, "membrane");
+    membranes_.push_back(build_membrane<Dim>(t, case_dir, topologies, run.get<double>("dt")));
     const std::string& name = membranes_.back().name;
     if (std::find(names.begin(), names.end(), name) != names.end())
       t.fail("name", fmt::format("two membranes are named '{}'; names must be unique", name));
     names.push_back(name);
   }
   for (const config::Node& t : c.array("body")) {
-    if (!fluid_) t.fail("a rigid body needs a fluid (fluid.grid.cells)");
+    if (!has_fluid_) t.fail("a rigid body needs a fluid (fluid.grid.cells)");
+    check_name(t, "body");
     bodies_.push_back(build_body<Dim>(t, case_dir));
     const std::string& name = bodies_.back().body.name();
     if (std::find(names.begin(), names.end(), name) != names.end())
@@ -124,7 +193,7 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
   }
   names.resize(membranes_.size()); // membrane probes look up membranes only
   body_loads_.resize(bodies_.size());
-  if (fluid_ && (!membranes_.empty() || !bodies_.empty())) setup_coupling(fl);
+  if (has_fluid_ && (!membranes_.empty() || !bodies_.empty())) setup_coupling(fl);
   const config::Node& ct = c["contact"];
   if (ct.get<double>("distance") > 0.0) {
     if (membranes_.size() < 2)
@@ -148,6 +217,7 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
     probes_.push_back(std::move(s));
   };
   for (const config::Node& p : c.array("probe")) {
+    check_probe_name(p);
     ProbeSpec s;
     const std::string mname = p.get<std::string>("membrane");
     if (!mname.empty()) {
@@ -170,12 +240,18 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
     if (s.quantity == "hydro_moment")
       p.fail("quantity", "hydro_moment is recorded for rigid bodies: name one with body = \"...\"");
     if (is_fluid_quantity(s.quantity)) {
-      if (!fluid_) p.fail("quantity", "a fluid probe needs a fluid (fluid.grid.cells)");
+      if (!has_fluid_) p.fail("quantity", "a fluid probe needs a fluid (fluid.grid.cells)");
       if (!p.has("point")) p.fail("quantity", "a fluid probe needs a point = [x, y(, z)]");
       const auto pt = p.get<std::vector<double>>("point");
       if (pt.size() != static_cast<std::size_t>(Dim))
         p.fail("point", fmt::format("needs {} components in a {}D case", Dim, Dim));
       std::copy(pt.begin(), pt.end(), s.point.begin());
+      Vec<Dim> x;
+      for (int d = 0; d < Dim; ++d) x[d] = pt[static_cast<std::size_t>(d)];
+      if (const int d = outside_axis(grid_, x); d >= 0)
+        p.fail("point",
+               fmt::format("outside the domain along {} ([{:g}, {:g}] m, not periodic)",
+                           axis_name(d), grid_.origin[d], grid_.origin[d] + grid_.length()[d]));
       s.prefix = p.get<std::string>("name");
       if (s.prefix.empty()) s.prefix = fmt::format("{}({})", s.quantity, fmt::join(pt, ","));
       if (s.quantity == "fluid_velocity")
@@ -187,9 +263,9 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
     }
     if (membranes_.empty()) p.fail("quantity", "the case has no membrane to probe");
     if (s.quantity == "force_coefficient") {
-      if (!fluid_) p.fail("quantity", "a force coefficient needs a fluid (fluid.grid.cells)");
+      if (!has_fluid_) p.fail("quantity", "a force coefficient needs a fluid (fluid.grid.cells)");
       const double U = p.get<double>("reference_speed");
-      s.scale = 2.0 / (fluid_->params().density * U * U * p.get<double>("reference_length"));
+      s.scale = 2.0 / (fluid_density_ * U * U * p.get<double>("reference_length"));
     }
     const auto& m = membranes_[static_cast<std::size_t>(s.membrane)].model().membrane();
     const int node = p.get<int>("node");
@@ -201,7 +277,7 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
       continue;
     }
     if (s.quantity == "slip") {
-      if (!fluid_) p.fail("quantity", "a slip probe needs a fluid (fluid.grid.cells)");
+      if (!has_fluid_) p.fail("quantity", "a slip probe needs a fluid (fluid.grid.cells)");
       add_pair_probe(p, s, "slip", "rms", "max");
       continue;
     }
@@ -277,7 +353,7 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
 
 template <int Dim>
 void Simulation<Dim>::setup_coupling(const config::Node& fl) {
-  const auto& g = fluid_->grid();
+  const auto& g = grid_;
   h_ = g.spacing[0];
   for (int d = 1; d < Dim; ++d)
     if (std::abs(g.spacing[static_cast<std::size_t>(d)] - h_) > 1e-12 * h_)
@@ -301,7 +377,7 @@ void Simulation<Dim>::setup_coupling(const config::Node& fl) {
                   "feedback gains act only with method = \"feedback\" (this case uses direct "
                   "forcing)");
   }
-  forcing_ = std::make_unique<ibm::DirectForcing<Dim>>(*fluid_, fp);
+  if (fluid_) forcing_ = std::make_unique<ibm::DirectForcing<Dim>>(*fluid_, fp);
   markers_ = std::make_unique<ibm::Markers<Dim>>();
   for (auto& s : membranes_) {
     const auto& m = s.model().membrane();
@@ -318,8 +394,28 @@ void Simulation<Dim>::setup_coupling(const config::Node& fl) {
     work_.push_back(std::move(w));
   }
   for (auto& b : bodies_) add_body_markers(b, *markers_, h_); // after the membranes'
-  forcing_->check_inside(*markers_, 0.0);
+  check_markers_inside(); // names membranes as membranes (with or without the solver)
   predict_targets_ = case_["coupling"].get<std::string>("targets") == "predicted";
+}
+
+template <int Dim>
+void Simulation<Dim>::check_markers_inside() const {
+  for (int l = 0; l < markers_->size(); ++l) {
+    const Vec<Dim>& x = markers_->position[static_cast<std::size_t>(l)];
+    const int d = outside_axis(grid_, x);
+    if (d < 0) continue;
+    int b = 0;
+    while (b + 1 < markers_->n_bodies() &&
+           markers_->body_first[static_cast<std::size_t>(b + 1)] <= l)
+      ++b;
+    const bool membrane = b < static_cast<int>(membranes_.size());
+    throw Error(fmt::format(
+        "{} '{}': its marker {} is at {} = {:.6g} m, outside the domain ([{:.6g}, {:.6g}] m, not "
+        "periodic) at t = 0. Move or shrink the {}, or enlarge the domain",
+        membrane ? "membrane" : "body", markers_->body_names[static_cast<std::size_t>(b)],
+        l - markers_->body_first[static_cast<std::size_t>(b)], axis_name(d), x[d], grid_.origin[d],
+        grid_.origin[d] + grid_.length()[d], membrane ? "membrane" : "body"));
+  }
 }
 
 template <int Dim>
@@ -547,7 +643,7 @@ void Simulation<Dim>::add_body_probe(const config::Node& p, const std::string& n
            fmt::format("a body probe records one of {}, not '{}'", join(known), s.quantity));
   if (s.quantity == "force_coefficient") {
     const double U = p.get<double>("reference_speed");
-    s.scale = 2.0 / (fluid_->params().density * U * U * p.get<double>("reference_length"));
+    s.scale = 2.0 / (fluid_density_ * U * U * p.get<double>("reference_length"));
   }
   s.prefix = p.get<std::string>("name");
   if (s.prefix.empty()) s.prefix = name + "." + s.quantity;
@@ -699,6 +795,22 @@ void Simulation<Dim>::load_state(const Checkpoint& ck) {
   next_output_ = sc[1];
   next_fluid_ = sc[2];
   step_ = static_cast<long>(ck.integers("sim.step", 1)[0]);
+  // The header repeats step and time for listings; they must be the state's own (a header
+  // edited and its checksum recomputed is refused here).
+  VELUM_CHECK(ck.step == step_ &&
+                  std::bit_cast<std::uint64_t>(ck.time) == std::bit_cast<std::uint64_t>(t_),
+              "the checkpoint's header says step {} at t = {:.17g} s, but the state it carries is "
+              "at step {}, t = {:.17g} s: the file was altered; use another checkpoint",
+              ck.step, ck.time, step_, t_);
+  // With a fixed dt, n steps reach at most n·dt (the last step of a run, and of each run it was
+  // extended from, may be shorter).
+  const double dt = case_["run"].get<double>("dt");
+  VELUM_CHECK(step_ >= 0 && std::isfinite(t_) && t_ >= 0.0 &&
+                  (case_["fluid"].get<double>("cfl") > 0.0 ||
+                   t_ <= static_cast<double>(step_) * dt * (1.0 + 1e-9)),
+              "the checkpoint is at step {} but t = {:.17g} s, beyond step × run.dt = {:.17g} s: "
+              "the file was altered or belongs to another case; use another checkpoint",
+              step_, t_, static_cast<double>(step_) * dt);
   VELUM_CHECK(ck.text("probes.columns") == join(columns_, "\n"),
               "the checkpoint's probe columns differ from this case's ({}): the checkpoint "
               "belongs to another case",
@@ -895,6 +1007,8 @@ void Simulation<Dim>::write_summary(const std::filesystem::path& out, double wal
 
 template <int Dim>
 RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunControl& ctl) {
+  VELUM_CHECK(fluid_ || !has_fluid_,
+              "a simulation built to check a case (Build::check) cannot run");
   const config::Node& r = case_["run"];
   const double end_time = r.get<double>("end_time");
   const double dt = r.get<double>("dt");
@@ -907,6 +1021,7 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
   // extended by a restart takes the same decisions as an uninterrupted one.
   const double eps = 1e-9 * dt;
   const bool resumed = ctl.restart != nullptr;
+  set_interrupt_mode(InterruptMode::stop_after_step); // set-up is over: a signal now stops cleanly
   if (resumed) load_state(*ctl.restart);
 
   auto log = logger("sim");
@@ -918,8 +1033,8 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
               s.substeps, w);
     if (w > 2.0)
       log->warn("membrane '{}': ω_max·dt/K = {:.3g} > 2: explicit integration will likely be "
-                "unstable; set membrane.substeps = 0 (automatic) or at least {}",
-                s.name, w, static_cast<int>(std::ceil(s.omega_max * dt / 1.0)));
+                "unstable; set membrane.substeps = 0 (automatic) or at least {:.0f}",
+                s.name, w, std::ceil(s.omega_max * dt / 1.0));
   }
   if (fluid_) {
     const auto& g = fluid_->grid();
@@ -1058,6 +1173,7 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
       progress.update(step_, t_, fluid_ ? fluid_->dt() : dt, extra);
       const bool stop = interrupt_requested() && !last;
       if (stop) {
+        acknowledge_interrupt();
         // Finish cleanly: a snapshot of the current state (unless just written), a checkpoint
         // and the summary. The probe history stays that of an uninterrupted run.
         result.interrupted = true;

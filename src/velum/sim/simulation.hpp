@@ -55,12 +55,22 @@ struct ProbeSpec {
 /// for the coupled simulation and for rigid bodies run on the same case.
 ibm::ForcingParams forcing_params_from_config(const config::Node& fluid);
 
+/// What a Simulation builds: everything (to run), or all but the fluid solver's arrays (to
+/// check a case: membranes, bodies, markers and probes are built and checked against the grid
+/// spec, the grid's memory is estimated, nothing of the size of the grid is allocated).
+enum class Build { run, check };
+
+/// Fixed-step runs of more steps than this are refused (run.end_time / run.dt).
+inline constexpr double kMaxSteps = 1e12;
+
 template <int Dim>
 class Simulation {
 public:
   /// Builds every membrane and probe of the validated case `c`; throws velum::Error naming the
-  /// offending key.
-  Simulation(const config::Node& c, const std::filesystem::path& case_dir);
+  /// offending key. With Build::check the fluid solver is not built (fluid() is nullptr) and
+  /// the object can only be inspected, not run.
+  Simulation(const config::Node& c, const std::filesystem::path& case_dir,
+             Build build = Build::run);
 
   /// Runs from t = 0 (or from `ctl.restart`) to run.end_time, writing the outputs into `out`
   /// (which must exist), checkpoints every run.checkpoint_interval and at the end. Stops after
@@ -130,8 +140,15 @@ private:
   /// (C.2') targets from a trial structure step with the last load (coupling.targets).
   void predicted_targets(std::size_t b, double dt);
 
+  /// Throws velum::Error naming the membrane or body and the first of its markers outside a
+  /// non-periodic side of the domain at t = 0 (later steps: DirectForcing::check_inside).
+  void check_markers_inside() const;
+
   const config::Node& case_;
   std::vector<MembraneSetup<Dim>> membranes_;
+  bool has_fluid_ = false;      ///< the case has a fluid grid (built or, Build::check, not)
+  fluid::GridSpec<Dim> grid_{}; ///< the fluid grid (when has_fluid_)
+  double fluid_density_ = 0.0;  ///< ρ_f (when has_fluid_)
   std::unique_ptr<fluid::NavierStokes<Dim>> fluid_;
   std::unique_ptr<ibm::Markers<Dim>> markers_;
   std::unique_ptr<ibm::DirectForcing<Dim>> forcing_;

@@ -266,8 +266,8 @@ TEST(RobustOutput, AFullDiskIsReportedWhenWritingACheckpoint) {
   ck.dimension = 2;
   ck.reals["x"] = std::vector<double>(1 << 16, 1.0);
   EXPECT_THAT(error_of([&] { sim::write_checkpoint(full, ck, "OUT/checkpoint_00010"); }),
-              HasSubstr("writing checkpoint 'OUT/checkpoint_00010' failed (disk full or quota "
-                        "exceeded?)"));
+              HasSubstr("writing 'OUT/checkpoint_00010' failed: No space left on device (disk "
+                        "full"));
 }
 
 TEST(Progress, PlainLinesEveryNStepsWhenNotATerminal) {
