@@ -1,4 +1,4 @@
-# Script-level tests (owned by the mesh/io engineer; others add theirs below with add_test).
+# Script-level tests: CLI, VTK readers, runs and their faults.
 
 # VTK's Python bindings come from Debian's python3-vtk9, i.e. the system interpreter: prefer
 # /usr/bin/python3 over any python3 earlier on PATH (pyenv, venvs) that lacks them.
@@ -19,7 +19,7 @@ if(VELUM_SYSTEM_PYTHON3)
   set_tests_properties(io_vtk_reader_check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
-# SIGINT/SIGTERM during a run: checkpoint, outputs, resume command, exit 130/143 (run-ops).
+# SIGINT/SIGTERM during a run: checkpoint, outputs, resume command, exit 130/143.
 foreach(sig INT TERM)
   if(sig STREQUAL "INT")
     set(code 130)
@@ -45,3 +45,27 @@ if(VELUM_INSTALL)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_example.cmake)
   set_tests_properties(install_example PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
+
+# Fault cases at the command line: unknown verb, --threads -1, sizes that cannot fit, a
+# file-size limit, two runs into one folder, --overwrite, SIGTERM during set-up (about 3 s).
+add_test(NAME faults_cli
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/faults_cli.sh $<TARGET_FILE:velum>
+                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/faults_cli)
+set_tests_properties(faults_cli PROPERTIES TIMEOUT 120)
+
+# One termination request delivered twice is one request: two SIGTERMs 0-50 ms apart, and GNU
+# timeout (SIGTERM to the child, then to its group) 10 times; each run must stop cleanly. The
+# cavity at 256² writes its checkpoint slowly enough for the second signal to land while the
+# first is handled (about 8 s).
+set(VELUM_SLOW_CHECKPOINT --set fluid.grid.cells=[256,256] --set fluid.fft.rigor=estimate
+                          --set fluid.fft.wisdom=none --set run.dt=0.001)
+add_test(NAME run_repeated_sigterm_is_one_request
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/repeated_term.sh $<TARGET_FILE:velum>
+                 ${PROJECT_SOURCE_DIR}/cases/lid-driven-cavity-2d.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/repeated_term ${VELUM_SLOW_CHECKPOINT})
+add_test(NAME run_under_gnu_timeout_stops_cleanly
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/timeout_clean.sh $<TARGET_FILE:velum>
+                 ${PROJECT_SOURCE_DIR}/cases/lid-driven-cavity-2d.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/timeout_clean 10 ${VELUM_SLOW_CHECKPOINT})
+set_tests_properties(run_repeated_sigterm_is_one_request run_under_gnu_timeout_stops_cleanly
+                     PROPERTIES TIMEOUT 120)

@@ -1,5 +1,5 @@
 #!/bin/sh
-# A signal during `velum run` (issue 7): the run finishes its step, writes a checkpoint, the
+# A signal during `velum run`: the run finishes its step, writes a checkpoint, the
 # outputs and summary.json (status "interrupted"), prints the command that resumes it and exits
 # with 128 + signal; that command (end time shortened) then completes the run.
 # Usage: interrupt_resume.sh VELUM CASE OUT_DIR SIGNAL(INT|TERM) EXPECTED_EXIT_CODE
