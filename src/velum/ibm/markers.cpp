@@ -55,16 +55,16 @@ template <int Dim>
 int Markers<Dim>::add_body(const std::string& name, std::vector<Vec<Dim>> positions,
                            std::vector<double> volumes) {
   VELUM_CHECK(positions.size() == volumes.size(),
-              "ibm: body '{}' has {} marker positions but {} volumes", name, positions.size(),
-              volumes.size());
+              "ibm: membrane or body '{}' has {} marker positions but {} volumes", name,
+              positions.size(), volumes.size());
   const int b = n_bodies();
   body_names.push_back(name);
   body_first.push_back(size());
   body_count.push_back(static_cast<int>(positions.size()));
   for (std::size_t l = 0; l < positions.size(); ++l) {
     VELUM_CHECK(volumes[l] > 0.0 && std::isfinite(volumes[l]),
-                "ibm: marker {} of body '{}' has volume {} m^{}; it must be positive", l, name,
-                volumes[l], Dim);
+                "ibm: marker {} of membrane or body '{}' has volume {} m^{}; it must be positive",
+                l, name, volumes[l], Dim);
     position.push_back(positions[l]);
     volume.push_back(volumes[l]);
     velocity.push_back(Vec<Dim>{});
@@ -82,11 +82,12 @@ int Markers<Dim>::add_body(const std::string& name, const mesh::Mesh<Dim>& m, do
   if (!spacing.empty()) {
     const auto [lo, hi] = std::minmax_element(spacing.begin(), spacing.end());
     if (*lo < (0.5 - 1e-9) * h || *hi > (1.0 + 1e-9) * h) // Δs = h exactly is fine
-      logger("ibm")->warn("body '{}': marker spacing {:.3g}–{:.3g} h (h = {:.4g} m) leaves the "
-                          "recommended 0.5–1.0 h: markers sparser than h let fluid leak through "
-                          "the boundary, markers denser than h/2 make the forcing "
-                          "ill-conditioned. Refine or coarsen the mesh",
-                          name, *lo / h, *hi / h, h);
+      logger("ibm")->warn(
+          "membrane or body '{}': marker spacing {:.3g}–{:.3g} h (h = {:.4g} m) leaves the "
+          "recommended 0.5–1.0 h: markers sparser than h let fluid leak through "
+          "the boundary, markers denser than h/2 make the forcing "
+          "ill-conditioned. Refine or coarsen the mesh",
+          name, *lo / h, *hi / h, h);
   }
   return add_body(name, std::move(x), std::move(dv));
 }
@@ -97,9 +98,10 @@ void Markers<Dim>::set_body(int b, std::span<const Vec<Dim>> positions,
   VELUM_CHECK(b >= 0 && b < n_bodies(), "ibm: no body {} (there are {})", b, n_bodies());
   const auto bb = static_cast<std::size_t>(b);
   const auto n = static_cast<std::size_t>(body_count[bb]);
-  VELUM_CHECK(positions.size() == n && velocities.size() == n && volumes.size() == n,
-              "ibm: body '{}' has {} markers; got {} positions, {} velocities, {} volumes",
-              body_names[bb], n, positions.size(), velocities.size(), volumes.size());
+  VELUM_CHECK(
+      positions.size() == n && velocities.size() == n && volumes.size() == n,
+      "ibm: membrane or body '{}' has {} markers; got {} positions, {} velocities, {} volumes",
+      body_names[bb], n, positions.size(), velocities.size(), volumes.size());
   const auto first = static_cast<std::size_t>(body_first[bb]);
   for (std::size_t i = 0; i < n; ++i) {
     position[first + i] = positions[i];

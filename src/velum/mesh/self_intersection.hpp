@@ -1,6 +1,6 @@
 #pragma once
-/// \file Self-intersection check of a triangle surface (issue 6: the thesis's flag passed through
-/// itself, ch. 4.3). Two triangles that share no vertex intersect when an edge of one crosses
+/// \file Self-intersection check of a triangle surface (the thesis's flag passes through itself,
+/// ch. 4.3). Two triangles that share no vertex intersect when an edge of one crosses
 /// the other; the gap between non-adjacent parts is the smallest triangle–triangle distance over
 /// pairs that are far apart on the rest surface. Candidate pairs come from a uniform hash grid of
 /// triangle bounding boxes padded by the search radius r, so a check costs O(n (r/Δ)²) for

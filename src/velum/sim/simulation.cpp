@@ -1192,7 +1192,11 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
     if (checkpointed_at != step_) checkpoint();
   } catch (const Error& e) {
     progress.finish(step_, t_, "stopped");
-    write_summary(out, progress.elapsed(), "failed", e.what());
+    try {
+      write_summary(out, progress.elapsed(), "failed", e.what());
+    } catch (const Error&) {
+      // A full disk may refuse summary.json too: the first error is the one to report.
+    }
     throw;
   }
   progress.finish(step_, t_, result.interrupted ? "interrupted" : "done");

@@ -1,4 +1,4 @@
-// Self-intersection check (issue 6, flag validation): exact answers on single triangle pairs,
+// Self-intersection check (flag validation): exact answers on single triangle pairs,
 // a flat sheet (none, gap = the search radius), a folded sheet (gap = the fold's gap), a sheet
 // that passes through itself (found), and the hash grid against the O(n²) loop.
 #include "velum/mesh/self_intersection.hpp"

@@ -114,7 +114,7 @@ TEST(Bodies, TranslatingBodyPositionProbeFollowsTheMotion) {
 
 // [fluid.fft] reaches the solvers' planner options: measure with the default cache unless the
 // case asks for fixed (estimate) plans, which the coupled validations use so that their digits
-// repeat on every machine (docs/validation.md, eighth session).
+// repeat on every machine (docs/validation.md).
 TEST(Bodies, FeedbackForcingKeysReachTheForcingParameters) {
   const std::string base = "dimension = 2\n[run]\nend_time = 0.1\ndt = 0.01\n[fluid]\nnu = 0.01\n"
                            "grid = { cells = [16, 16], length = [1.0, 1.0] }\n";

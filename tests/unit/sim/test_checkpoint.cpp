@@ -1,4 +1,4 @@
-// Checkpoint/restart (issue 7): the file format refuses anything it cannot trust, and a run
+// Checkpoint/restart: the file format refuses anything it cannot trust, and a run
 // continued from a checkpoint is bit for bit the uninterrupted run (same thread count).
 #include "velum/config/load.hpp"
 #include "velum/core/error.hpp"

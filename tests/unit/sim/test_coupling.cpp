@@ -1,4 +1,4 @@
-// Fluid–structure coupling checks that would have caught the thesis's failure (issue 6):
+// Fluid–structure coupling checks that catch the thesis's failure:
 // the load on the membrane is exactly minus the force on the fluid, so total momentum in a
 // periodic box is conserved per step to round-off (units and the 2D per-span convention
 // included).

@@ -1,4 +1,4 @@
-// Run operation (issue 7): the blow-up guard's messages, parameter sweeps, output folders that
+// Run operation: the blow-up guard's messages, parameter sweeps, output folders that
 // cannot be written, and the progress display.
 #include "velum/config/load.hpp"
 #include "velum/core/atomic_file.hpp"
