@@ -111,8 +111,8 @@ void check_probe_name(const config::Node& p) {
     p.fail("name", "a probe name heads a column of probes.csv: no comma, quote or line break");
 }
 
-// Keys of [fluid] the case sets (in the file or with --set) although it has no fluid grid: they
-// would be ignored without a word.
+// Keys of [fluid] and [coupling] the case sets (in the file or with --set) although it has no
+// fluid grid: they would be ignored without a word.
 void reject_fluid_keys_without_grid(const config::Node& n) {
   for (const std::string& k : n.keys()) {
     const config::Node& v = n[k];
@@ -171,6 +171,7 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
     c.fail("membrane", "the case has neither a [[membrane]] nor a fluid grid (fluid.grid.cells)");
   } else {
     reject_fluid_keys_without_grid(fl);
+    reject_fluid_keys_without_grid(c["coupling"]);
   }
   std::vector<std::string> names;
   for (const config::Node& t : tables) {

@@ -188,6 +188,7 @@ TEST(Faults, OverridesWithALineBreakAndFluidKeysWithoutAFluidAreRefused) {
   e = check_error(kFlag, {"fluid.nu=0.1"});
   EXPECT_THAT(e, HasSubstr("fluid.nu"));
   EXPECT_THAT(e, HasSubstr("has no fluid"));
+  EXPECT_THAT(check_error(kFlag, {"coupling.targets=lagged"}), HasSubstr("coupling.targets"));
   EXPECT_EQ(check_error(kFlag, {"fluid.enabled=false"}), "(no error)");
 }
 
@@ -346,4 +347,17 @@ TEST(Faults, ARepeatedSignalIsOneRequestUntilAcknowledgedAndASecondHasPassed) {
   EXPECT_EQ(sim::interrupt_signal(), SIGTERM);
   sim::clear_interrupt();
   sim::remove_interrupt_handlers();
+}
+
+TEST(Faults, ASweepOverAnEarlierSweepIsRefusedBeforeAnyCaseRuns) {
+  const fs::path dir = temp_dir("faults_sweep");
+  const fs::path file = write_case(dir, kFlag);
+  auto o = options(file, dir / "out");
+  o.sweep = "run.dt=2e-4,1e-4";
+  ASSERT_EQ(sim::run_case(o), 0);
+  const auto before = fs::last_write_time(dir / "out" / "run.dt=2e-4" / "summary.json");
+  EXPECT_THAT(error_of([&] { sim::run_case(o); }), HasSubstr("run.dt=2e-4"));
+  EXPECT_EQ(fs::last_write_time(dir / "out" / "run.dt=2e-4" / "summary.json"), before);
+  o.overwrite = true;
+  EXPECT_EQ(sim::run_case(o), 0);
 }
