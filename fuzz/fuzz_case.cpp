@@ -3,8 +3,9 @@
 //      (config::load_string + sim::case_schema()),
 //   2. the resolved case written as TOML (what `velum run` saves as case.resolved.toml) must load
 //      again and resolve to the same text,
-//   3. for small cases, building the Simulation (meshes, force terms, patches, probes, fluid),
-//      which does the cross-key checks that follow validation.
+//   3. for small cases, building the Simulation as `velum check` does (meshes, force terms,
+//      patches, markers, probes; the fluid grid estimated, not allocated), which does the
+//      cross-key checks that follow validation.
 // Everything may throw velum::Error; nothing else is allowed.
 #include "fuzz_util.hpp"
 #include "velum/config/load.hpp"
@@ -18,8 +19,8 @@ namespace {
 
 using velum::config::Node;
 
-// Limits that keep one input well under a millisecond or two: building a case allocates the
-// grid and the meshes it asks for, and a 10^9-cell grid is a legitimate (if unwise) case.
+// Limits that keep one input well under a millisecond or two: checking a case builds the
+// meshes it asks for (the fluid grid is estimated, not allocated).
 bool small_enough(const Node& c) {
   const auto& membranes = c.array("membrane");
   if (membranes.size() > 8) return false;
@@ -32,17 +33,6 @@ bool small_enough(const Node& c) {
       return false;
     if (kind == "icosphere" && mesh.get<std::int64_t>("level") > 2) return false;
   }
-  if (const Node* fluid = c.find("fluid")) {
-    if (const Node* grid = fluid->find("grid")) {
-      std::int64_t cells = 1;
-      for (const auto& n : (*grid)["cells"].items()) {
-        const std::int64_t k = n.as_int();
-        if (k > 64) return false;
-        cells *= k;
-      }
-      if (cells > 2048) return false;
-    }
-  }
   return true;
 }
 
@@ -50,7 +40,7 @@ template <int Dim>
 void build(const Node& c) {
   // Mesh files are looked up relative to a folder that does not exist: the fuzzer cannot
   // reach the file system through `mesh.path`.
-  velum::sim::Simulation<Dim> sim(c, "/nonexistent/velum-fuzz");
+  velum::sim::Simulation<Dim> sim(c, "/nonexistent/velum-fuzz", velum::sim::Build::check);
   (void)sim.membranes().size();
 }
 
