@@ -62,8 +62,10 @@ ibm::RigidMotion<Dim> motion_from_table(const config::Node& m) {
 } // namespace
 
 template <int Dim>
-BodySetup<Dim> build_body(const config::Node& t, const std::filesystem::path& case_dir) {
-  const mesh::Mesh<Dim> mesh = make_mesh<Dim>(t["mesh"], case_dir);
+BodySetup<Dim> build_body(const config::Node& t, const std::filesystem::path& case_dir,
+                          double* tally) {
+  const mesh::Mesh<Dim> mesh =
+      make_mesh<Dim>(t["mesh"], case_dir, mesh::mesh_bytes_per_node(Dim), tally);
   Vec<Dim> centre{};
   if (t.has("centre")) {
     centre = vector_key<Dim>(t, "centre");
@@ -90,8 +92,8 @@ void add_body_markers(BodySetup<Dim>& b, ibm::Markers<Dim>& markers, double h) {
   }
 }
 
-template BodySetup<2> build_body<2>(const config::Node&, const std::filesystem::path&);
-template BodySetup<3> build_body<3>(const config::Node&, const std::filesystem::path&);
+template BodySetup<2> build_body<2>(const config::Node&, const std::filesystem::path&, double*);
+template BodySetup<3> build_body<3>(const config::Node&, const std::filesystem::path&, double*);
 template void add_body_markers<2>(BodySetup<2>&, ibm::Markers<2>&, double);
 template void add_body_markers<3>(BodySetup<3>&, ibm::Markers<3>&, double);
 

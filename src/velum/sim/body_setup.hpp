@@ -18,9 +18,10 @@ struct BodySetup {
   const config::Node* table = nullptr; ///< its table, for messages (outlives the simulation)
 };
 
-/// The body of table `t`; `case_dir` resolves relative mesh paths.
+/// The body of table `t`; `case_dir` resolves relative mesh paths; `tally` as for make_mesh().
 template <int Dim>
-BodySetup<Dim> build_body(const config::Node& t, const std::filesystem::path& case_dir);
+BodySetup<Dim> build_body(const config::Node& t, const std::filesystem::path& case_dir,
+                          double* tally = nullptr);
 
 /// Appends the body's markers (retracted as set) to `markers` for grid spacing h; a retraction
 /// the mesh does not allow (open mesh, too large for its cells) fails at the table's key.

@@ -66,7 +66,7 @@ double membrane_bytes_per_node(int dim) {
 
 template <int Dim>
 mesh::Mesh<Dim> make_mesh(const config::Node& m, const std::filesystem::path& case_dir,
-                          double bytes_per_node) {
+                          double bytes_per_node, double* tally) {
   const std::string kind = m.get<std::string>("kind");
   if (kind == "file") {
     std::filesystem::path p = m.get<std::string>("path");
@@ -85,10 +85,12 @@ mesh::Mesh<Dim> make_mesh(const config::Node& m, const std::filesystem::path& ca
   // Refused before anything is allocated.
   const double nodes = generated_nodes(m, kind);
   if (const std::string s =
-          memory_shortfall(nodes * bytes_per_node, fmt::format("{:.4g} nodes × {:g} bytes per node",
-                                                               nodes, bytes_per_node));
+          memory_shortfall(nodes * bytes_per_node,
+                           fmt::format("{:.4g} nodes × {:g} bytes per node", nodes, bytes_per_node),
+                           tally ? *tally : 0.0);
       !s.empty())
     m.fail(size_key(kind), "the mesh " + s + "; use fewer nodes");
+  if (tally) *tally += nodes * bytes_per_node;
   mesh::Mesh<Dim> mesh = generate<Dim>(m, kind);
   try {
     mesh::check_geometry(mesh, fmt::format("the {} mesh", kind));
@@ -98,8 +100,10 @@ mesh::Mesh<Dim> make_mesh(const config::Node& m, const std::filesystem::path& ca
   return mesh;
 }
 
-template mesh::Mesh<2> make_mesh<2>(const config::Node&, const std::filesystem::path&, double);
-template mesh::Mesh<3> make_mesh<3>(const config::Node&, const std::filesystem::path&, double);
+template mesh::Mesh<2> make_mesh<2>(const config::Node&, const std::filesystem::path&, double,
+                                    double*);
+template mesh::Mesh<3> make_mesh<3>(const config::Node&, const std::filesystem::path&, double,
+                                    double*);
 
 namespace {
 
@@ -136,10 +140,10 @@ template <int Dim>
 MembraneSetup<Dim>
 build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
                std::map<std::string, std::shared_ptr<const mesh::Topology<Dim>>>& topology_cache,
-               double dt) {
+               double dt, double* tally) {
   MembraneSetup<Dim> s;
   s.name = t.get<std::string>("name");
-  mesh::Mesh<Dim> mesh = make_mesh<Dim>(t["mesh"], case_dir, membrane_bytes_per_node(Dim));
+  mesh::Mesh<Dim> mesh = make_mesh<Dim>(t["mesh"], case_dir, membrane_bytes_per_node(Dim), tally);
   // Identical mesh tables give identical connectivity: keep one copy (thesis fig. 3.7).
   const std::string key = t["mesh"].to_toml_value();
   auto [it, inserted] = topology_cache.try_emplace(key, mesh.topology);
@@ -200,9 +204,11 @@ build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
 
 template MembraneSetup<2>
 build_membrane<2>(const config::Node&, const std::filesystem::path&,
-                  std::map<std::string, std::shared_ptr<const mesh::Topology<2>>>&, double);
+                  std::map<std::string, std::shared_ptr<const mesh::Topology<2>>>&, double,
+                  double*);
 template MembraneSetup<3>
 build_membrane<3>(const config::Node&, const std::filesystem::path&,
-                  std::map<std::string, std::shared_ptr<const mesh::Topology<3>>>&, double);
+                  std::map<std::string, std::shared_ptr<const mesh::Topology<3>>>&, double,
+                  double*);
 
 } // namespace velum::sim

@@ -36,12 +36,14 @@ double membrane_bytes_per_node(int dim);
 
 /// The mesh of a validated mesh table (a generator or a file; `case_dir` resolves relative
 /// paths); a kind of the other dimension fails at `kind`, an unreadable file at `path`, a
-/// generator whose estimate (`bytes_per_node` × its nodes) exceeds the available memory at its
-/// size key before anything is allocated, and geometry mesh::check_geometry() refuses at the
-/// table (generators) or `path` (files).
+/// generator whose estimate (`bytes_per_node` × its nodes) exceeds the available memory (less
+/// `*tally`, the bytes estimated for the case's earlier parts, which the estimate is added to)
+/// at its size key before anything is allocated, and geometry mesh::check_geometry() refuses at
+/// the table (generators) or `path` (files).
 template <int Dim>
 mesh::Mesh<Dim> make_mesh(const config::Node& m, const std::filesystem::path& case_dir,
-                          double bytes_per_node = mesh::mesh_bytes_per_node(Dim));
+                          double bytes_per_node = mesh::mesh_bytes_per_node(Dim),
+                          double* tally = nullptr);
 
 /// The most structural sub-steps per time step the automatic sub-cycling chooses; above it the
 /// case is refused (a membrane far too light or stiff for run.dt).
@@ -52,13 +54,14 @@ inline constexpr double kMaxAutoSubsteps = 1e6;
 /// velum::Error when that is more than kMaxAutoSubsteps.
 int auto_substeps(int requested, double omega_max, double dt);
 
-/// One membrane from its table, for time steps of `dt` (which sets the automatic sub-cycling).
+/// One membrane from its table, for time steps of `dt` (which sets the automatic sub-cycling);
+/// `tally` as for make_mesh().
 /// `case_dir` resolves relative mesh paths. Meshes generated from identical mesh tables share
 /// one topology through `topology_cache` (thesis fig. 3.7).
 template <int Dim>
 MembraneSetup<Dim>
 build_membrane(const config::Node& table, const std::filesystem::path& case_dir,
                std::map<std::string, std::shared_ptr<const mesh::Topology<Dim>>>& topology_cache,
-               double dt);
+               double dt, double* tally = nullptr);
 
 } // namespace velum::sim

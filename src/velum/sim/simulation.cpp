@@ -173,10 +173,15 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
     reject_fluid_keys_without_grid(fl);
     reject_fluid_keys_without_grid(c["coupling"]);
   }
+  // Memory estimated so far: each mesh is checked against what the grid and the earlier meshes
+  // leave.
+  double tally =
+      has_fluid_ ? static_cast<double>(grid_.n_cells()) * fluid::grid_bytes_per_cell(Dim) : 0.0;
   std::vector<std::string> names;
   for (const config::Node& t : tables) {
     check_name(t, "membrane");
-    membranes_.push_back(build_membrane<Dim>(t, case_dir, topologies, run.get<double>("dt")));
+    membranes_.push_back(
+        build_membrane<Dim>(t, case_dir, topologies, run.get<double>("dt"), &tally));
     const std::string& name = membranes_.back().name;
     if (std::find(names.begin(), names.end(), name) != names.end())
       t.fail("name", fmt::format("two membranes are named '{}'; names must be unique", name));
@@ -185,7 +190,7 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
   for (const config::Node& t : c.array("body")) {
     if (!has_fluid_) t.fail("a rigid body needs a fluid (fluid.grid.cells)");
     check_name(t, "body");
-    bodies_.push_back(build_body<Dim>(t, case_dir));
+    bodies_.push_back(build_body<Dim>(t, case_dir, &tally));
     const std::string& name = bodies_.back().body.name();
     if (std::find(names.begin(), names.end(), name) != names.end())
       t.fail("name",

@@ -30,7 +30,7 @@ using namespace velum::test;
 
 namespace {
 
-const char* kFlag = R"(dimension = 2
+const std::string kFlag = R"(dimension = 2
 [run]
 end_time = 0.004
 dt = 2.0e-4
@@ -54,7 +54,7 @@ quantity = "position"
 patch = "trailing_edge"
 )";
 
-const char* kCavity = R"(dimension = 2
+const std::string kCavity = R"(dimension = 2
 [run]
 end_time = 0.01
 dt = 0.005
@@ -104,6 +104,16 @@ TEST(Faults, AGridThatCannotFitIsRefusedAtItsKeyWithTheEstimateAndTheMemoryAvail
   EXPECT_THAT(e, HasSubstr("needs about 1.8 MB"));
   EXPECT_THAT(e, HasSubstr("but 1 MB is available"));
   EXPECT_EQ(check_error(kCavity, {"fluid.grid.cells=[100, 100]"}), "(no error)");
+  // Parts that fit one by one but not together: the grid (1.8 MB), then a 2000-node flag (2.2
+  // MB) in a 3 MB budget.
+  const std::string both = std::string(kCavity) + kFlag.substr(kFlag.find("[[membrane]]"));
+  ::setenv("VELUM_MEMORY_AVAILABLE", "3000000", 1);
+  const std::string e2 =
+      check_error(both, {"fluid.grid.cells=[100, 100]", "membrane[0].mesh.n_nodes=2000",
+                         "membrane[0].mesh.start=[0.2, 0.5]", "membrane[0].mesh.end=[0.8, 0.5]"});
+  ::unsetenv("VELUM_MEMORY_AVAILABLE");
+  EXPECT_THAT(e2, HasSubstr("membrane[0].mesh.n_nodes"));
+  EXPECT_THAT(e2, HasSubstr("on top of 1.8 MB for the rest of the case"));
 }
 
 TEST(Faults, CheckBuildsEverythingButTheFluidSolver) {
