@@ -1037,6 +1037,10 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
     log->info("membrane '{}': {} nodes, {} terms, {}, {} sub-step(s) per step; ω_max·dt/K = {:.3g}",
               s.name, s.model().membrane().n_nodes(), s.model().terms().size(), s.integrator,
               s.substeps, w);
+    if (s.substeps > 10000)
+      log->warn("membrane '{}': {} structural sub-steps per time step: each step is slow, and an "
+                "interrupt (Ctrl-C, SIGTERM) waits for the step to finish",
+                s.name, s.substeps);
     if (w > 2.0)
       log->warn("membrane '{}': ω_max·dt/K = {:.3g} > 2: explicit integration will likely be "
                 "unstable; set membrane.substeps = 0 (automatic) or at least {:.0f}",
