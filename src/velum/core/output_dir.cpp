@@ -1,6 +1,7 @@
 #include "velum/core/output_dir.hpp"
 
 #include "velum/core/error.hpp"
+#include "velum/core/log.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -33,8 +34,11 @@ OutputLock::OutputLock(const fs::path& dir) {
                               "runs would mix their files there. Wait for it to end, or choose "
                               "another folder with -o",
                               dir.string(), pid.empty() ? "unknown" : pid));
-    throw Error(
-        fmt::format("cannot lock the output folder '{}': {}", dir.string(), std::strerror(e)));
+    // A file system without flock (some network mounts): run unguarded rather than not at all.
+    logger("io")->warn("cannot lock the output folder '{}' ({}): a second run into it would not "
+                       "be refused",
+                       dir.string(), std::strerror(e));
+    return;
   }
   const std::string text = std::to_string(::getpid()) + "\n";
   if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, text.data(), text.size(), 0) < 0) {

@@ -11,7 +11,8 @@ namespace velum {
 /// The lock ends with the process however it ends; the file stays (it is reused).
 class OutputLock {
 public:
-  /// Throws velum::Error naming the folder and the PID of the run that holds it.
+  /// Throws velum::Error naming the folder and the PID of the run that holds it. Where the file
+  /// system refuses flock (some network mounts) it warns and holds nothing.
   explicit OutputLock(const std::filesystem::path& dir);
   ~OutputLock();
   OutputLock(const OutputLock&) = delete;
