@@ -21,7 +21,7 @@ build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
-	@OMP_NUM_THREADS=1 $(BUILD)/velum run $(DEMO_CASE) -o $(DEMO_OUT) $(DEMO_SET)
+	@OMP_NUM_THREADS=1 $(BUILD)/velum run $(DEMO_CASE) -o $(DEMO_OUT) --overwrite $(DEMO_SET)
 	@/usr/bin/python3 scripts/plot_trailing_edge.py $(DEMO_OUT) || true
 	@echo "demo output: $(abspath $(DEMO_OUT)) (open its .pvd files in ParaView; trailing_edge.png)"
 

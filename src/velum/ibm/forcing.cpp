@@ -129,9 +129,9 @@ void DirectForcing<Dim>::check_inside(const Markers<Dim>& m, double time) const 
       if (finite && (g.periodic(d) || (x[d] >= lo && x[d] <= hi))) continue;
       const int b = m.body[static_cast<std::size_t>(l)];
       throw Error(fmt::format(
-          "ibm: marker {} of body '{}' (its marker {}) is at {} m, outside the domain along {} "
-          "([{:.6g}, {:.6g}] m) at t = {:.6g} s. Move or shrink the body, enlarge the domain, "
-          "or check the body's motion",
+          "ibm: marker {} of membrane or body '{}' (its marker {}) is at {} m, outside the domain "
+          "along {} ([{:.6g}, {:.6g}] m) at t = {:.6g} s. Move or shrink it, enlarge the domain, "
+          "or check its motion",
           l, m.body_names[static_cast<std::size_t>(b)],
           l - m.body_first[static_cast<std::size_t>(b)], format_point(x), "xyz"[d], lo, hi, time));
     }

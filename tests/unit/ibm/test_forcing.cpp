@@ -291,7 +291,7 @@ TEST(Forcing, MarkerOutsideTheDomainNamesBodyMarkerAndTime) {
     FAIL() << "no error";
   } catch (const Error& e) {
     const std::string w = e.what();
-    EXPECT_NE(w.find("marker 9 of body 'plate'"), std::string::npos) << w;
+    EXPECT_NE(w.find("marker 9 of membrane or body 'plate'"), std::string::npos) << w;
     EXPECT_NE(w.find("along x"), std::string::npos) << w;
     EXPECT_NE(w.find("t = 0.0145 s"), std::string::npos) << w;
   }
