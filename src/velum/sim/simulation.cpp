@@ -1008,6 +1008,22 @@ void Simulation<Dim>::write_summary(const std::filesystem::path& out, double wal
     metrics[columns_[c]] = obj;
   }
   summary["probes"] = metrics;
+  // The analysis window, and why it is empty when it is (a t_start after the run's end gives
+  // zeros that would otherwise read as a probe at rest).
+  const double t_start = sm.get<double>("t_start");
+  const auto& times = history_.empty() ? std::vector<double>{} : history_[0];
+  const auto in_window =
+      std::count_if(times.begin(), times.end(), [&](double t) { return t >= t_start; });
+  io::Json window = io::Json::object();
+  window["t_start"] = t_start;
+  window["samples"] = static_cast<long>(in_window);
+  if (in_window < 2)
+    window["note"] = fmt::format(
+        "summary.t_start = {:g} s leaves {} probe sample(s) before the run's end at t = {:g} s: "
+        "mean, amplitude and frequency are not measured (0); lower summary.t_start or run "
+        "longer",
+        t_start, in_window, t_);
+  summary["window"] = window;
   io::write_summary_json(out / "summary.json", summary);
 }
 
