@@ -123,13 +123,23 @@ std::string check_text(const ValidationRow& r) {
   return "reported";
 }
 
+// A table cell: '|' (as in |div u|) would end the cell, so it is escaped.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
+}
+
 std::string table_row(const ValidationRow& r) {
   const Verdict v = verdict(r);
   const std::string error = r.kind == RowKind::at_least || r.kind == RowKind::at_most
                                 ? (r.error > 0 ? fmt::format("{:.3g} beyond", r.error) : "—")
                                 : fmt::format("{:.3g}", r.error);
-  return fmt::format("| {} | {} | {:.6g} | {} | {:.6g} | {} | {} | {} |\n", r.case_name, r.quantity,
-                     r.reference, r.source, r.value, error, check_text(r),
+  return fmt::format("| {} | {} | {:.6g} | {} | {:.6g} | {} | {} | {} |\n", r.case_name,
+                     cell(r.quantity), r.reference, cell(r.source), r.value, error, check_text(r),
                      v == Verdict::pass   ? "pass"
                      : v == Verdict::fail ? "**FAIL**"
                                           : "reported");

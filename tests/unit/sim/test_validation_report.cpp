@@ -90,3 +90,18 @@ TEST(ValidationReport, ReportedRowsNeverSayPassAndAreCountedApart) {
   EXPECT_EQ(n.reported, 1u);
   EXPECT_EQ(velum::sim::summary_line(n), "3 checked: 1 pass, 2 fail; 1 reported");
 }
+
+TEST(ValidationReport, APipeInAQuantityIsEscapedSoTheRowKeepsItsColumns) {
+  const std::string text = "<!-- velum validate: begin poiseuille -->\n"
+                           "<!-- velum validate: end poiseuille -->\n";
+  const std::string out = update_validation_report(
+      text, {make("poiseuille", "max |div u| h/U", 1.0)}, {"poiseuille"}, false);
+  const auto row = out.find("| poiseuille |");
+  ASSERT_NE(row, std::string::npos) << out;
+  const std::string line = out.substr(row, out.find('\n', row) - row);
+  EXPECT_NE(line.find("max \\|div u\\| h/U"), std::string::npos) << line;
+  int cells = 0;
+  for (std::size_t i = 0; i < line.size(); ++i)
+    if (line[i] == '|' && (i == 0 || line[i - 1] != '\\')) ++cells;
+  EXPECT_EQ(cells, 9) << line; // 8 columns
+}
