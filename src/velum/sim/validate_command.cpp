@@ -64,13 +64,8 @@ int validate(const std::vector<std::string>& names, bool quick, bool list_only,
   }
   ensure_writable_directory(report_dir);
   const fs::path report = report_dir / (quick ? "validation-quick.md" : "validation.md");
-  std::string existing;
-  if (fs::exists(report)) {
-    std::ifstream in(report);
-    existing.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
   // Only the rows of the cases run are replaced; the rest of the report stays.
-  write_text_atomically(report, update_validation_report(existing, rows, ran, quick));
+  update_validation_report_file(report, rows, ran, quick);
   // The exit code follows the checked rows only; reported rows carry no verdict.
   const ValidationCounts counts = count_rows(rows);
   fmt::print("{}; report: {}\n", summary_line(counts), report.string());

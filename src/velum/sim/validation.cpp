@@ -1,5 +1,8 @@
 #include "velum/sim/validation.hpp"
 
+#include "velum/core/atomic_file.hpp"
+#include "velum/core/error.hpp"
+
 #include "velum/fluid/validation.hpp"
 #include "velum/ibm/validation.hpp"
 #include "velum/sim/validation_capsule.hpp"
@@ -11,8 +14,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
+#include <sys/file.h>
+#include <unistd.h>
 
 namespace velum::sim {
 
@@ -223,6 +233,30 @@ std::string update_validation_report(const std::string& existing,
   }
   for (const auto& [name, lines] : by_case) table += lines; // cases no longer registered
   return before + kBegin + "\n" + table + kEnd + after;
+}
+
+void update_validation_report_file(const std::filesystem::path& report,
+                                   const std::vector<ValidationRow>& rows,
+                                   const std::vector<std::string>& cases_run, bool quick) {
+  const std::filesystem::path lock_path = report.string() + ".lock";
+  const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  VELUM_CHECK(fd >= 0, "cannot open the report lock {}: {}", lock_path.string(),
+              std::strerror(errno));
+  // Blocking: the other run's read-modify-write takes milliseconds.
+  while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+  }
+  try {
+    std::string existing;
+    if (std::filesystem::exists(report)) {
+      std::ifstream in(report);
+      existing.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    write_text_atomically(report, update_validation_report(existing, rows, cases_run, quick));
+  } catch (...) {
+    ::close(fd); // releases the lock
+    throw;
+  }
+  ::close(fd);
 }
 
 } // namespace velum::sim

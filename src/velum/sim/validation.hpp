@@ -56,4 +56,10 @@ std::string update_validation_report(const std::string& existing,
                                      const std::vector<ValidationRow>& rows,
                                      const std::vector<std::string>& cases_run, bool quick);
 
+/// The same on the file `report`, under an exclusive lock (REPORT.lock beside it, flock(2)):
+/// two `velum validate` runs that finish together each read the other's update and keep it.
+void update_validation_report_file(const std::filesystem::path& report,
+                                   const std::vector<ValidationRow>& rows,
+                                   const std::vector<std::string>& cases_run, bool quick);
+
 } // namespace velum::sim

@@ -5,7 +5,12 @@
 #include "velum/sim/validation.hpp"
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <thread>
 
 using velum::ValidationRow;
 using velum::sim::update_validation_report;
@@ -104,4 +109,32 @@ TEST(ValidationReport, APipeInAQuantityIsEscapedSoTheRowKeepsItsColumns) {
   for (std::size_t i = 0; i < line.size(); ++i)
     if (line[i] == '|' && (i == 0 || line[i - 1] != '\\')) ++cells;
   EXPECT_EQ(cells, 9) << line; // 8 columns
+}
+
+TEST(ValidationReport, TwoRunsFinishingTogetherKeepBothUpdates) {
+  // Two writers (as two velum validate processes) update different cases of one report many
+  // times at once; under the report lock neither update is lost.
+  const auto dir = std::filesystem::temp_directory_path() / "velum_report_lock";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto report = dir / "validation.md";
+  std::ofstream(report) << "<!-- velum validate: begin poiseuille -->\n"
+                           "<!-- velum validate: end poiseuille -->\n"
+                           "<!-- velum validate: begin stiff-limit -->\n"
+                           "<!-- velum validate: end stiff-limit -->\n";
+  auto writer = [&](const std::string& c) {
+    for (int i = 0; i < 40; ++i) {
+      std::string q = std::to_string(i);
+      q.insert(0, 1, 'q');
+      velum::sim::update_validation_report_file(report, {make(c, q, 1.0)}, {c}, false);
+    }
+  };
+  std::thread a(writer, "poiseuille"), b(writer, "stiff-limit");
+  a.join();
+  b.join();
+  std::ifstream in(report);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| poiseuille | q39 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| stiff-limit | q39 |"), std::string::npos) << text;
+  std::filesystem::remove_all(dir);
 }
