@@ -8,6 +8,7 @@
 #include "velum/core/vec.hpp"
 
 #include <array>
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -75,5 +76,17 @@ struct GridSpec {
   /// velocity when no outflow can balance it is checked at run time.
   void validate() const;
 };
+
+/// The first axis along which x lies outside a non-periodic side of g's domain (or is not
+/// finite), or -1 when x is inside (beyond a periodic side: its periodic image is).
+template <int Dim>
+int outside_axis(const GridSpec<Dim>& g, const Vec<Dim>& x) {
+  const Vec<Dim> len = g.length();
+  for (int d = 0; d < Dim; ++d)
+    if (!std::isfinite(x[d]) ||
+        (!g.periodic(d) && (x[d] < g.origin[d] || x[d] > g.origin[d] + len[d])))
+      return d;
+  return -1;
+}
 
 } // namespace velum::fluid

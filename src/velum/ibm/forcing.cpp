@@ -118,24 +118,29 @@ SampleLayout<Dim> DirectForcing<Dim>::sample_layout(int c, double* data) const {
 }
 
 template <int Dim>
-void DirectForcing<Dim>::check_inside(const Markers<Dim>& m, double time) const {
-  const auto& g = ns_.grid();
-  const Vec<Dim> len = g.length();
+void check_markers_inside(const Markers<Dim>& m, const fluid::GridSpec<Dim>& g, double time,
+                          int n_membranes) {
   for (int l = 0; l < m.size(); ++l) {
     const Vec<Dim>& x = m.position[static_cast<std::size_t>(l)];
-    for (int d = 0; d < Dim; ++d) {
-      const double lo = g.origin[d], hi = g.origin[d] + len[d];
-      const bool finite = std::isfinite(x[d]);
-      if (finite && (g.periodic(d) || (x[d] >= lo && x[d] <= hi))) continue;
-      const int b = m.body[static_cast<std::size_t>(l)];
-      throw Error(fmt::format(
-          "ibm: marker {} of membrane or body '{}' (its marker {}) is at {} m, outside the domain "
-          "along {} ([{:.6g}, {:.6g}] m) at t = {:.6g} s. Move or shrink it, enlarge the domain, "
-          "or check its motion",
-          l, m.body_names[static_cast<std::size_t>(b)],
-          l - m.body_first[static_cast<std::size_t>(b)], format_point(x), "xyz"[d], lo, hi, time));
-    }
+    const int d = fluid::outside_axis(g, x);
+    if (d < 0) continue;
+    const int b = m.body[static_cast<std::size_t>(l)];
+    const char* owner = n_membranes < 0   ? "membrane or body"
+                        : b < n_membranes ? "membrane"
+                                          : "body";
+    throw Error(fmt::format(
+        "ibm: marker {} of {} '{}' (its marker {}) is at {} m, outside the domain along {} "
+        "([{:.6g}, {:.6g}] m) at t = {:.6g} s. Move or shrink it, enlarge the domain, or check "
+        "its motion",
+        l, owner, m.body_names[static_cast<std::size_t>(b)],
+        l - m.body_first[static_cast<std::size_t>(b)], format_point(x), "xyz"[d], g.origin[d],
+        g.origin[d] + g.length()[d], time));
   }
+}
+
+template <int Dim>
+void DirectForcing<Dim>::check_inside(const Markers<Dim>& m, double time) const {
+  check_markers_inside(m, ns_.grid(), time);
 }
 
 template <int Dim>
@@ -409,5 +414,7 @@ DirectForcing<Dim>::interpolate_velocity(std::span<const Vec<Dim>> positions) co
 
 template class DirectForcing<2>;
 template class DirectForcing<3>;
+template void check_markers_inside<2>(const Markers<2>&, const fluid::GridSpec<2>&, double, int);
+template void check_markers_inside<3>(const Markers<3>&, const fluid::GridSpec<3>&, double, int);
 
 } // namespace velum::ibm

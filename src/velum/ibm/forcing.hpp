@@ -89,6 +89,13 @@ struct BodyLoad {
 /// isotropic). Grid side (method.md (I.4)): one SampleLayout per velocity component; periodic
 /// axes wrap with period n; non-periodic axes are restricted to the unknowns of that component
 /// (boundary faces excluded), so keep markers at least 2 h from non-periodic faces.
+/// Throws velum::Error naming the owner and the first marker of `markers` outside a
+/// non-periodic side of `grid` at `time` (or not finite). The owners 0 .. n_membranes-1 are
+/// membranes, the rest bodies; n_membranes < 0: not known ("membrane or body").
+template <int Dim>
+void check_markers_inside(const Markers<Dim>& markers, const fluid::GridSpec<Dim>& grid,
+                          double time, int n_membranes = -1);
+
 template <int Dim>
 class DirectForcing {
 public:
@@ -137,7 +144,8 @@ public:
   /// Velocity component c's grid as a SampleLayout pointing at `data` (a field of ns.layout()).
   SampleLayout<Dim> sample_layout(int c, double* data) const;
 
-  /// Throws velum::Error when a marker lies outside the domain along a non-periodic axis.
+  /// Throws velum::Error when a marker lies outside the domain along a non-periodic axis
+  /// (check_markers_inside, owners not known here).
   void check_inside(const Markers<Dim>& markers, double time) const;
 
 private:

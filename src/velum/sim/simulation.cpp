@@ -125,17 +125,6 @@ void reject_fluid_keys_without_grid(const config::Node& n) {
   }
 }
 
-// The first axis along which x lies outside a non-periodic side of the grid's domain, or -1.
-template <int Dim>
-int outside_axis(const fluid::GridSpec<Dim>& g, const Vec<Dim>& x) {
-  const Vec<Dim> len = g.length();
-  for (int d = 0; d < Dim; ++d)
-    if (!std::isfinite(x[d]) ||
-        (!g.periodic(d) && (x[d] < g.origin[d] || x[d] > g.origin[d] + len[d])))
-      return d;
-  return -1;
-}
-
 } // namespace
 
 template <int Dim>
@@ -254,7 +243,7 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
       std::copy(pt.begin(), pt.end(), s.point.begin());
       Vec<Dim> x;
       for (int d = 0; d < Dim; ++d) x[d] = pt[static_cast<std::size_t>(d)];
-      if (const int d = outside_axis(grid_, x); d >= 0)
+      if (const int d = fluid::outside_axis(grid_, x); d >= 0)
         p.fail("point",
                fmt::format("outside the domain along {} ([{:g}, {:g}] m, not periodic)",
                            axis_name(d), grid_.origin[d], grid_.origin[d] + grid_.length()[d]));
@@ -406,22 +395,7 @@ void Simulation<Dim>::setup_coupling(const config::Node& fl) {
 
 template <int Dim>
 void Simulation<Dim>::check_markers_inside() const {
-  for (int l = 0; l < markers_->size(); ++l) {
-    const Vec<Dim>& x = markers_->position[static_cast<std::size_t>(l)];
-    const int d = outside_axis(grid_, x);
-    if (d < 0) continue;
-    int b = 0;
-    while (b + 1 < markers_->n_bodies() &&
-           markers_->body_first[static_cast<std::size_t>(b + 1)] <= l)
-      ++b;
-    const bool membrane = b < static_cast<int>(membranes_.size());
-    throw Error(fmt::format(
-        "{} '{}': its marker {} is at {} = {:.6g} m, outside the domain ([{:.6g}, {:.6g}] m, not "
-        "periodic) at t = 0. Move or shrink the {}, or enlarge the domain",
-        membrane ? "membrane" : "body", markers_->body_names[static_cast<std::size_t>(b)],
-        l - markers_->body_first[static_cast<std::size_t>(b)], axis_name(d), x[d], grid_.origin[d],
-        grid_.origin[d] + grid_.length()[d], membrane ? "membrane" : "body"));
-  }
+  ibm::check_markers_inside(*markers_, grid_, 0.0, static_cast<int>(membranes_.size()));
 }
 
 template <int Dim>
