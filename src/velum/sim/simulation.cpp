@@ -11,8 +11,8 @@
 #include "velum/mesh/self_intersection.hpp"
 #include "velum/mesh/shape.hpp"
 #include "velum/sim/progress.hpp"
-#include "velum/sim/signal.hpp"
 #include "velum/sim/signal_handler.hpp"
+#include "velum/sim/time_series.hpp"
 
 #include <algorithm>
 #include <bit>

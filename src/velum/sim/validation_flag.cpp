@@ -3,8 +3,8 @@
 #include "velum/config/load.hpp"
 #include "velum/core/log.hpp"
 #include "velum/sim/case_schema.hpp"
-#include "velum/sim/signal.hpp"
 #include "velum/sim/simulation.hpp"
+#include "velum/sim/time_series.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -6,8 +6,8 @@
 #include "velum/ibm/rigid_body.hpp"
 #include "velum/mesh/generators.hpp"
 #include "velum/sim/case_schema.hpp"
-#include "velum/sim/signal.hpp"
 #include "velum/sim/simulation.hpp"
+#include "velum/sim/time_series.hpp"
 
 #include <algorithm>
 #include <cmath>

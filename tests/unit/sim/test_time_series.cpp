@@ -1,4 +1,4 @@
-#include "velum/sim/signal.hpp"
+#include "velum/sim/time_series.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
