@@ -94,14 +94,22 @@ if(OpenMP_CXX_FOUND)
 endif()
 # VELUM_DEBUG (the debug-only bounds checks of inline code) follows the library's own build type
 # in an installed package, so a user's Debug build does not mix checked and unchecked inline code.
-# VELUM_SOURCE_DIR (validation data, the tests' cases/) exists in this build tree only.
-target_compile_definitions(velum_lib PUBLIC $<BUILD_INTERFACE:$<$<CONFIG:Debug>:VELUM_DEBUG>>
-                                            $<BUILD_INTERFACE:VELUM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}">)
+target_compile_definitions(velum_lib PUBLIC $<BUILD_INTERFACE:$<$<CONFIG:Debug>:VELUM_DEBUG>>)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   target_compile_definitions(velum_lib INTERFACE $<INSTALL_INTERFACE:VELUM_DEBUG>)
 endif()
 
-add_executable(velum apps/velum/main.cpp)
+# The validation cases and the plotting scripts are found at run time in PREFIX/share/velum
+# (sim/validation_data.hpp), so an installed `velum validate` needs no source tree. The build
+# tree links BUILD/share/velum/{validation,scripts} to the source folders, so BUILD/velum and
+# BUILD/tests/test_* (one folder below BUILD, as PREFIX/bin is below PREFIX) find them the same
+# way, and an edited reference.csv counts without a rebuild.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/velum)
+foreach(d validation scripts)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${d} ${PROJECT_BINARY_DIR}/share/velum/${d} SYMBOLIC)
+endforeach()
+
+add_executable(velum apps/velum/main.cpp apps/velum/plot_validation.cpp)
 target_link_libraries(velum PRIVATE velum_lib velum_warnings CLI11::CLI11)
 # Exported as Velum::cli (Velum::velum is the library).
 set_target_properties(velum PROPERTIES EXPORT_NAME cli)

@@ -1,5 +1,5 @@
 # Install rules and the CMake package: `cmake --install build --prefix P` gives
-#   P/lib/libvelum.a, P/bin/velum, P/include/velum/<module>/*.hpp (with the generated
+#   P/lib/libvelum.a, P/bin/velum, P/share/velum/{validation,scripts}, P/include/velum/<module>/*.hpp (with the generated
 #   velum/core/version.hpp) and P/lib/cmake/Velum/{VelumConfig,VelumConfigVersion,VelumTargets,
 #   FindFFTW3}.cmake, so that a user's CMakeLists.txt needs only
 #     find_package(Velum 0.1 REQUIRED)
@@ -22,6 +22,12 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/velum DESTINATION ${CMAKE_INSTALL_IN
         PATTERN "vtu_xml.hpp" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/generated/velum/core/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/velum/core)
+
+# The validation cases (`velum validate` reads them from PREFIX/share/velum/validation) and the
+# scripts that plot its rows.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/validation DESTINATION ${CMAKE_INSTALL_DATADIR}/velum)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_validation.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/velum/scripts)
 
 install(EXPORT VelumTargets NAMESPACE Velum:: FILE VelumTargets.cmake
         DESTINATION ${VELUM_INSTALL_CMAKEDIR})

@@ -10,6 +10,7 @@ foreach(dir ${VELUM_TEST_MODULES})
       add_executable(test_${mod} ${srcs})
       target_link_libraries(test_${mod} PRIVATE velum_lib velum_warnings GTest::gtest_main)
       target_compile_definitions(test_${mod} PRIVATE VELUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                     VELUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      VELUM_BINARY_DIR="${CMAKE_BINARY_DIR}")
       # One OpenMP thread per test: ctest runs tests in parallel, and oversubscribed OpenMP teams
       # spin-wait each other to a crawl.

@@ -5,6 +5,8 @@
 #include "velum/core/version.hpp"
 #include "velum/sim/commands.hpp"
 
+#include "plot_validation.hpp"
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <fmt/format.h>
@@ -95,7 +97,12 @@ int main(int argc, char** argv) {
     if (*run_cmd) return velum::sim::run_case(run);
     if (*check_cmd) return velum::sim::check_case(check_file, check_overrides);
     if (*mesh_cmd) return velum::sim::write_mesh(mesh);
-    if (*val_cmd) return velum::sim::validate(val_names, val_quick, val_list, val_dir);
+    if (*val_cmd) {
+      std::vector<std::string> ran;
+      const int rc = velum::sim::validate(val_names, val_quick, val_list, val_dir, &ran);
+      velum::app::plot_validation(val_dir, val_quick, ran);
+      return rc;
+    }
     if (*doc_cmd) {
       std::cout << velum::sim::config_doc();
       return 0;

@@ -1,6 +1,8 @@
 #pragma once
-/// \file One compared number of a validation case: every module's validation functions return
-/// these, `velum validate` prints them and writes docs/validation*.md.
+/// \file One compared number of a validation case. A case measures numbers (`Measurement`);
+/// `velum validate` judges each against its line of validation/<case>/reference.csv (reference,
+/// kind, tolerance, source: sim/validation_checker.hpp), which gives a `ValidationRow`; it prints
+/// the rows and writes docs/validation*.md.
 ///
 /// A row is *checked* (a verdict: pass or fail) or *reported* (a number shown beside a reference,
 /// no verdict). Checked rows compare by a relative or an absolute tolerance, or hold a bound
@@ -26,6 +28,27 @@ enum class RowKind {
   at_most,  ///< value <= reference (a limit, e.g. round-off)
   reported  ///< shown beside the reference, no verdict
 };
+
+/// One number a validation case measured, named as its line of validation/<case>/reference.csv
+/// names it. The reference, the kind of check, the tolerance and the source are data, in that
+/// file; a case gives a reference only where its own run computes it (another run, a solve at the
+/// case's parameters), which the file marks `computed`.
+struct Measurement {
+  std::string quantity; ///< unique within a case, e.g. "Cd (D/h = 40)"
+  double value = 0;
+  bool usable = true; ///< false: the run that gave it failed (not converged), so the row fails
+  std::string note;   ///< run details (dt, time reached, ...)
+  double reference = std::numeric_limits<double>::quiet_NaN(); ///< for `computed` references
+};
+
+/// A measurement (usable, no computed reference).
+inline Measurement measured(std::string quantity, double value, std::string note = {}) {
+  Measurement m;
+  m.quantity = std::move(quantity);
+  m.value = value;
+  m.note = std::move(note);
+  return m;
+}
 
 /// The verdict printed for a row.
 enum class Verdict { pass, fail, reported };

@@ -57,8 +57,11 @@ struct MeshOptions {
 /// `velum mesh`: writes a generated mesh.
 int write_mesh(const MeshOptions& opt);
 
-/// `velum validate`: runs validation cases (all when names is empty) and writes the report.
+/// `velum validate`: runs validation cases (all when names is empty) and writes the report, and
+/// the rows of each case to REPORT_DIR/validation/<case>[-quick]-rows.csv; `cases_run` (optional)
+/// receives the names of the cases run. Returns the exit code: 1 when a checked row failed.
 int validate(const std::vector<std::string>& names, bool quick, bool list_only,
-             const std::filesystem::path& report_dir);
+             const std::filesystem::path& report_dir,
+             std::vector<std::string>* cases_run = nullptr);
 
 } // namespace velum::sim

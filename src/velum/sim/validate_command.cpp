@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
 #include <iterator>
@@ -18,7 +17,7 @@ namespace velum::sim {
 namespace fs = std::filesystem;
 
 int validate(const std::vector<std::string>& names, bool quick, bool list_only,
-             const fs::path& report_dir) {
+             const fs::path& report_dir, std::vector<std::string>* cases_run) {
   const auto& cases = validation_cases();
   std::vector<std::string> known;
   for (const auto& c : cases) known.push_back(c.name);
@@ -69,20 +68,7 @@ int validate(const std::vector<std::string>& names, bool quick, bool list_only,
   // The exit code follows the checked rows only; reported rows carry no verdict.
   const ValidationCounts counts = count_rows(rows);
   fmt::print("{}; report: {}\n", summary_line(counts), report.string());
-#ifdef VELUM_SOURCE_DIR
-  // One plot per case (error against tolerance) from the rows csv, by matplotlib; optional.
-  const fs::path script = fs::path(VELUM_SOURCE_DIR) / "scripts" / "plot_validation.py";
-  if (fs::exists(script) && fs::exists("/usr/bin/python3")) {
-    std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' {}", script.string(),
-                                  (report_dir / "validation").string(), quick ? "quick" : "full");
-    for (const auto& n : ran) cmd += " '" + n + "'";
-    if (std::system((cmd + " > /dev/null").c_str()) == 0)
-      fmt::print("plots: {}/<case>{}-checks.png\n", (report_dir / "validation").string(),
-                 quick ? "-quick" : "");
-    else
-      fmt::print("plots: not written (needs /usr/bin/python3 with matplotlib)\n");
-  }
-#endif
+  if (cases_run != nullptr) *cases_run = ran;
   return counts.failed == 0 ? 0 : 1;
 }
 

@@ -6,6 +6,8 @@
 #include "velum/fluid/validation.hpp"
 #include "velum/ibm/validation.hpp"
 #include "velum/sim/validation_capsule.hpp"
+#include "velum/sim/validation_checker.hpp"
+#include "velum/sim/validation_data.hpp"
 #include "velum/sim/validation_flag.hpp"
 #include "velum/sim/validation_fsi.hpp"
 #include "velum/sim/validation_quick.hpp"
@@ -22,6 +24,7 @@
 #include <map>
 #include <sstream>
 #include <sys/file.h>
+#include <type_traits>
 #include <unistd.h>
 
 namespace velum::sim {
@@ -29,9 +32,15 @@ namespace velum::sim {
 const std::vector<ValidationCase>& validation_cases() {
   static const std::vector<ValidationCase> cases = [] {
     std::vector<ValidationCase> v;
-    // Every module returns velum::ValidationRow (core/validation_row.hpp).
+    // A case returns its measurements (velum::Measurement, judged against its reference.csv)
+    // or, until it is converted, its rows (velum::ValidationRow).
     auto add = [&](std::string name, std::string doc, auto fn) {
-      v.push_back({std::move(name), std::move(doc), [fn](bool quick) { return fn(quick); }});
+      ValidationCase c{std::move(name), std::move(doc), {}, {}};
+      if constexpr (std::is_same_v<decltype(fn(true)), std::vector<Measurement>>)
+        c.measure = [fn](bool quick) { return fn(quick); };
+      else
+        c.run = [fn](bool quick) { return fn(quick); };
+      v.push_back(std::move(c));
     };
     add("cantilever-tip-load", "damped cantilever, tip load vs the elastica (thesis table 4.1)",
         structure::validate_cantilever_tip_load);
@@ -61,13 +70,13 @@ const std::vector<ValidationCase>& validation_cases() {
     add("sphere-re100", "steady flow past a sphere, Re = 100 (3D): Cd", ibm::sphere_re100);
     add("oscillating-cylinder", "cylinder oscillating in fluid at rest (Dütsch et al. 1998)",
         ibm::oscillating_cylinder);
-    v.push_back({"filament-huang2007",
-                 "flexible filament flapping in a uniform flow vs Huang, Shin & Sung 2007",
-                 validate_filament_huang2007});
-    v.push_back({"two-filaments", "two side-by-side filaments: in- or out-of-phase flapping",
-                 validate_two_filaments});
-    v.push_back({"stiff-limit", "very stiff clamped filament vs the same plate as a rigid body",
-                 validate_stiff_limit});
+    add("filament-huang2007",
+        "flexible filament flapping in a uniform flow vs Huang, Shin & Sung 2007",
+        validate_filament_huang2007);
+    add("two-filaments", "two side-by-side filaments: in- or out-of-phase flapping",
+        validate_two_filaments);
+    add("stiff-limit", "very stiff clamped filament vs the same plate as a rigid body",
+        validate_stiff_limit);
     add("flag-huang-sung2010", "3D flapping flag in a uniform flow vs Huang & Sung 2010",
         validate_flag_huang_sung2010);
     add("capsule-shear", "3D capsule in shear flow vs small-deformation theory (D/Ca)",
@@ -78,7 +87,16 @@ const std::vector<ValidationCase>& validation_cases() {
 }
 
 std::vector<ValidationRow> run_validation_case(const ValidationCase& c, bool quick) {
-  auto rows = c.run(quick);
+  std::vector<ValidationRow> rows;
+  if (c.measure) {
+    const auto table = validation_case_dir(c.name) / "reference.csv";
+    VELUM_CHECK(std::filesystem::exists(table), "validation case '{}': {} does not exist", c.name,
+                table.string());
+    rows = judge(c.name, c.measure(quick), read_reference_csv(table, TableKinds::all),
+                 fmt::format("validation/{}/reference.csv", c.name));
+  } else {
+    rows = c.run(quick);
+  }
   if (quick) compare_with_recorded(rows, c.name);
   return rows;
 }

@@ -20,17 +20,21 @@ using ValidationRow = velum::ValidationRow; // core/validation_row.hpp
 inline constexpr const char* kFixedPlans[2] = {"fluid.fft.rigor=\"estimate\"",
                                                "fluid.fft.wisdom=\"none\""};
 
+/// A case measures its numbers (full or quick variant); run_validation_case judges them against
+/// validation/<name>/reference.csv. `run` is for cases that still build their rows themselves.
 struct ValidationCase {
   std::string name;
   std::string description;
   std::function<std::vector<ValidationRow>(bool quick)> run;
+  std::function<std::vector<Measurement>(bool quick)> measure;
 };
 
 /// Every registered validation case.
 const std::vector<ValidationCase>& validation_cases();
 
-/// Runs one case; a quick run compares its rows with the case's recorded values
-/// (validation/<case>/quick-reference.csv, sim/validation_quick.hpp).
+/// Runs one case: its measurements judged against validation/<case>/reference.csv
+/// (sim/validation_checker.hpp); a quick run then compares its rows with the case's recorded
+/// values (validation/<case>/quick-reference.csv, sim/validation_quick.hpp).
 std::vector<ValidationRow> run_validation_case(const ValidationCase& c, bool quick);
 
 /// Checked rows (pass + fail) and reported rows, as `velum validate` prints them.

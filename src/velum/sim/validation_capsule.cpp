@@ -4,6 +4,7 @@
 #include "velum/core/log.hpp"
 #include "velum/sim/case_schema.hpp"
 #include "velum/sim/simulation.hpp"
+#include "velum/sim/validation_data.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,8 +15,6 @@
 namespace velum::sim {
 
 namespace {
-const std::filesystem::path kCase =
-    std::filesystem::path(VELUM_SOURCE_DIR) / "validation" / "capsule-shear";
 const char* kName = "capsule-shear";
 
 ValidationRow capsule_row(std::string quantity, double ref, std::string source, double value,
@@ -37,8 +36,9 @@ std::vector<ValidationRow> validate_capsule_shear(bool quick) {
                      {fmt::format("fluid.grid.cells=[{0},{0},{0}]", 8 * per_a),
                       "membrane[0].mesh.level=4", "run.dt=0.005"}); // ν Δt/h² = 1.28 as at 8
   }
-  const auto c = config::load_file(case_schema(), kCase / "case.toml", overrides);
-  Simulation<3> sim(c, kCase);
+  const auto dir = validation_case_dir("capsule-shear");
+  const auto c = config::load_file(case_schema(), dir / "case.toml", overrides);
+  Simulation<3> sim(c, dir);
   const auto out = std::filesystem::temp_directory_path() /
                    fmt::format("velum_validate_capsule_shear_{}", per_a);
   std::filesystem::create_directories(out);

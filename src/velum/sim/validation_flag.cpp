@@ -5,6 +5,7 @@
 #include "velum/sim/case_schema.hpp"
 #include "velum/sim/simulation.hpp"
 #include "velum/sim/time_series.hpp"
+#include "velum/sim/validation_data.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,8 +15,6 @@
 namespace velum::sim {
 
 namespace {
-const std::filesystem::path kCase =
-    std::filesystem::path(VELUM_SOURCE_DIR) / "validation" / "flag-huang-sung2010";
 const char* kName = "flag-huang-sung2010";
 
 std::string run_note(const FlagRun& r) {
@@ -47,8 +46,9 @@ FlagRun run_flag(int per_L, double beta, double t_end, double t_start,
       "fluid.cfl=0.55", "fluid.cfl_max=0.9", fmt::format("run.end_time={}", t_end), kFixedPlans[0],
       kFixedPlans[1]};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  const auto c = config::load_file(case_schema(), kCase / "case.toml", overrides);
-  Simulation<3> sim(c, kCase);
+  const auto dir = validation_case_dir("flag-huang-sung2010");
+  const auto c = config::load_file(case_schema(), dir / "case.toml", overrides);
+  Simulation<3> sim(c, dir);
   std::filesystem::create_directories(out);
   const auto t0 = std::chrono::steady_clock::now();
   sim.run(out);

@@ -8,6 +8,7 @@
 #include "velum/sim/case_schema.hpp"
 #include "velum/sim/simulation.hpp"
 #include "velum/sim/time_series.hpp"
+#include "velum/sim/validation_data.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +18,6 @@
 namespace velum::sim {
 
 namespace {
-const std::filesystem::path kValidation = std::filesystem::path(VELUM_SOURCE_DIR) / "validation";
 
 ValidationRow row(std::string quantity, double ref, std::string source, double value, double tol,
                   std::string case_name = "filament-huang2007") {
@@ -50,9 +50,9 @@ FilamentRun run_filament(int per_L, double dt_factor, int substeps, double t_end
       kFixedPlans[1]};
   if (substeps > 0) overrides.push_back(fmt::format("membrane[0].substeps={}", substeps));
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  const auto c =
-      config::load_file(case_schema(), kValidation / "filament-huang2007" / "case.toml", overrides);
-  Simulation<2> sim(c, kValidation / "filament-huang2007");
+  const auto c = config::load_file(
+      case_schema(), validation_case_dir("filament-huang2007") / "case.toml", overrides);
+  Simulation<2> sim(c, validation_case_dir("filament-huang2007"));
   const auto out = std::filesystem::temp_directory_path() /
                    fmt::format("velum_validate_filament_{}_{}{}", per_L, substeps,
                                extra.empty() ? "" : "_variant");
@@ -345,7 +345,7 @@ TwoFilamentResult run_two_filaments(double gap, double t_end, double t_start) {
       "run.output_interval=1000",
       kFixedPlans[0],
       kFixedPlans[1]};
-  const auto dir = kValidation / "two-filaments";
+  const auto dir = validation_case_dir("two-filaments");
   const auto cfg = config::load_file(case_schema(), dir / "case.toml", overrides);
   Simulation<2> sim(cfg, dir);
   const auto out = std::filesystem::temp_directory_path() /

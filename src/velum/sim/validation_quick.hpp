@@ -5,11 +5,11 @@
 /// Bounds (at-least / at-most rows: round-off, convergence order, steady state, no-slip goal)
 /// hold at any resolution and keep their own check.
 ///
-/// The csv has the columns of a case's reference table: `quantity,value,kind,tolerance,source`
-/// (kind: relative or absolute), one line per quick row, fields quoted as in RFC 4180 where
-/// they hold a comma or a quote. `scripts/record_quick_reference.py CASE...` writes it from the
-/// rows of the last `velum validate --quick` (docs/validation/<case>-quick-rows.csv).
+/// The csv is a reference table (sim/reference_table.hpp) of recorded values: kinds relative or
+/// absolute only, one line per quick row. `scripts/record_quick_reference.py CASE...` writes it
+/// from the rows of the last `velum validate --quick` (docs/validation/<case>-quick-rows.csv).
 #include "velum/core/validation_row.hpp"
+#include "velum/sim/reference_table.hpp"
 
 #include <filesystem>
 #include <string>
@@ -17,24 +17,7 @@
 
 namespace velum::sim {
 
-/// One line of a reference csv.
-struct RecordedValue {
-  std::string quantity;
-  double value = 0;
-  RowKind kind = RowKind::relative; ///< relative or absolute
-  double tolerance = 0;
-  std::string source;
-};
-
-/// Parses a reference csv (header `quantity,value,kind,tolerance,source`); `origin` names the
-/// file in errors (velum::Error with the file, the line and what was expected).
-std::vector<RecordedValue> parse_reference_csv(const std::string& text, const std::string& origin);
-
-/// Reads and parses `path`; a missing file gives no values (every regression row then fails
-/// with "no recorded value").
-std::vector<RecordedValue> read_reference_csv(const std::filesystem::path& path);
-
-/// validation/<case>/quick-reference.csv under the source tree.
+/// validation/<case>/quick-reference.csv (sim/validation_data.hpp: validation_case_dir).
 std::filesystem::path quick_reference_path(const std::string& case_name);
 
 /// Turns each relative, absolute or reported row into a relative or absolute check against its
@@ -42,7 +25,7 @@ std::filesystem::path quick_reference_path(const std::string& case_name);
 /// fails and says how to record it. The coarse-grid comparison the row had goes to its note.
 /// `file` names the csv in the rows' source.
 void compare_with_recorded(std::vector<ValidationRow>& rows,
-                           const std::vector<RecordedValue>& recorded, const std::string& file);
+                           const std::vector<ReferenceLine>& recorded, const std::string& file);
 
 /// The same with the case's own csv (quick_reference_path(case_name)): what a quick run of
 /// `velum validate` does to the rows of `case_name`.

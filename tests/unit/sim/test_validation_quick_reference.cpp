@@ -53,9 +53,17 @@ TEST(ValidationQuickReference, ValueRowsAreComparedWithTheirRecordedValues) {
       check_within("c", "Lw", 2.31, "Wu & Shu", 2.6, 0.3, false),
       check_at_most("c", "div", 1e-12, "round-off", 2e-16),
       report_row("c", "new quantity", 1.0, "s", 1.0)};
-  const std::vector<RecordedValue> rec = {{"Cd (D/h = 10)", 1.87021, RowKind::relative, 1e-6, "V"},
-                                          {"St", 0.1685, RowKind::absolute, 1e-9, "V"},
-                                          {"Lw", 2.498, RowKind::relative, 1e-6, "V"}};
+  auto line = [](std::string q, double v, RowKind k, double tol) {
+    return ReferenceLine{.quantity = std::move(q),
+                         .value = v,
+                         .kind = k,
+                         .relative = k == RowKind::relative,
+                         .tolerance = tol,
+                         .source = "V"};
+  };
+  const std::vector<ReferenceLine> rec = {line("Cd (D/h = 10)", 1.87021, RowKind::relative, 1e-6),
+                                          line("St", 0.1685, RowKind::absolute, 1e-9),
+                                          line("Lw", 2.498, RowKind::relative, 1e-6)};
   compare_with_recorded(rows, rec, "validation/c/quick-reference.csv");
   EXPECT_EQ(verdict(rows[0]), Verdict::pass);
   EXPECT_TRUE(rows[0].regression);
@@ -84,4 +92,42 @@ TEST(ValidationQuickReference, RowsCsvKeepsFullPrecisionAndQuotes) {
   EXPECT_NE(csv.find("\"tip x, n=8\""), std::string::npos);
   EXPECT_NE(csv.find("0.12345678901234568"), std::string::npos);
   EXPECT_NE(csv.find(",reported,0,\"a \"\"b\"\"\""), std::string::npos) << csv;
+}
+
+// validation/<case>/reference.csv: every kind, `computed` references, no tolerance on bounds.
+TEST(ReferenceTable, ParsesEveryKindAndRefusesWhatItCannotJudge) {
+  const std::string h = "quantity,value,kind,tolerance,source\n";
+  const auto v = parse_reference_csv(h + "a,1,relative,0.01,s\n"
+                                         "b,0,absolute,1e-9,s\n"
+                                         "c,3.5,at-least,,s\n"
+                                         "d,1e-12,at-most,,s\n"
+                                         "e,0.33,reported,,s\n"
+                                         "f,0.1,reported-absolute,,s\n"
+                                         "g,computed,relative,0.02,the rigid-body run\n",
+                                     "r.csv", TableKinds::all);
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_EQ(v[2].kind, RowKind::at_least);
+  EXPECT_EQ(v[3].kind, RowKind::at_most);
+  EXPECT_EQ(v[4].kind, RowKind::reported);
+  EXPECT_TRUE(v[4].relative);
+  EXPECT_EQ(v[5].kind, RowKind::reported);
+  EXPECT_FALSE(v[5].relative);
+  EXPECT_TRUE(v[6].computed);
+  EXPECT_DOUBLE_EQ(v[6].tolerance, 0.02);
+  auto error = [&](const std::string& body) {
+    try {
+      (void)parse_reference_csv(h + body, "r.csv", TableKinds::all);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("a,1,at-most,0.1,s\n").find("r.csv:2: a 'at-most' line takes no tolerance"),
+            std::string::npos);
+  EXPECT_NE(error("a,1,bigger,,s\n").find("r.csv:2: column 'kind' must be one of"),
+            std::string::npos);
+  EXPECT_NE(error("a,1,relative,,s\n").find("r.csv:2: column 'tolerance' must be a number"),
+            std::string::npos);
+  // A recorded-values table (quick-reference.csv) holds numbers only.
+  EXPECT_THROW((void)parse_reference_csv(h + "a,computed,relative,0.1,s\n", "q.csv"), Error);
 }
