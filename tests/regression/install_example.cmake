@@ -54,6 +54,25 @@ message(STATUS "${n_headers} headers installed, none private, all includes resol
 run_step("velum version" ${prefix}/bin/velum version)
 message(STATUS "installed: ${step_output}")
 
+# The validation cases are installed, and `velum validate` runs from the prefix alone: outside
+# the source tree, with no VELUM_VALIDATION_DIR, it finds PREFIX/share/velum/validation.
+foreach(f share/velum/validation/inflated-ring/reference.csv
+          share/velum/validation/inflated-ring/quick-reference.csv
+          share/velum/scripts/plot_validation.py)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=VELUM_VALIDATION_DIR
+                        ${prefix}/bin/velum validate --quick inflated-ring --report-dir report
+                WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "1 checked: 1 pass, 0 fail"
+   OR NOT EXISTS ${WORK_DIR}/report/validation-quick.md)
+  message(FATAL_ERROR "installed velum validate failed (${rc}):\n${out}\n${err}")
+endif()
+message(STATUS "installed velum validate: ${out}")
+
 # A user's project: the example, plus one translation unit including every installed header
 # (so every public header compiles with only the installed tree and the package's dependencies).
 set(proj ${WORK_DIR}/project)

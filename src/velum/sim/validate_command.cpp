@@ -3,6 +3,7 @@
 #include "velum/core/strings.hpp"
 #include "velum/sim/commands.hpp"
 #include "velum/sim/validation.hpp"
+#include "velum/sim/validation_data.hpp"
 #include "velum/sim/validation_quick.hpp"
 
 #include <algorithm>
@@ -32,6 +33,7 @@ int validate(const std::vector<std::string>& names, bool quick, bool list_only,
                               hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
                               join(known)));
     }
+  (void)validation_dir(); // no cases to read: say so before running any
   std::vector<ValidationRow> rows;
   std::vector<std::string> ran;
   for (const auto& c : cases) {
