@@ -5,7 +5,7 @@
 
 #include "velum/fluid/validation.hpp"
 #include "velum/ibm/validation.hpp"
-#include "velum/sim/validation_capsule.hpp"
+#include "velum/sim/validation_case_file.hpp"
 #include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
 #include "velum/sim/validation_flag.hpp"
@@ -79,8 +79,21 @@ const std::vector<ValidationCase>& validation_cases() {
         validate_stiff_limit);
     add("flag-huang-sung2010", "3D flapping flag in a uniform flow vs Huang & Sung 2010",
         validate_flag_huang_sung2010);
-    add("capsule-shear", "3D capsule in shear flow vs small-deformation theory (D/Ca)",
-        validate_capsule_shear);
+    // Cases as data: validation/<name>/validate.toml (sim/validation_case_file.hpp).
+    auto add_data = [&](std::string name) {
+      std::string doc;
+      try {
+        doc = validation_case_description(validation_case_dir(name));
+      } catch (const Error& e) {
+        doc = fmt::format("(validation/{}/validate.toml cannot be read: {})", name, e.what());
+      }
+      ValidationCase c{name, std::move(doc), {}, {}};
+      c.measure = [name](bool quick) {
+        return measure_validation_case(validation_case_dir(name), quick);
+      };
+      v.push_back(std::move(c));
+    };
+    add_data("capsule-shear");
     return v;
   }();
   return cases;

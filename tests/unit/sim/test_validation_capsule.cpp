@@ -2,13 +2,20 @@
 // number of a nearly spherical capsule in shear within 5 % of the small-deformation theory
 // (validation/capsule-shear/SOURCE.md; the full check, a/h = 16, asks 3 %), the long axis near
 // 45°, the membrane tank-treading near γ̇/2, the enclosed volume held.
-#include "velum/sim/validation_capsule.hpp"
+// The case is data (validation/capsule-shear/validate.toml): its measurements are judged against
+// its reference.csv as `velum validate` does.
+#include "velum/sim/validation_case_file.hpp"
+#include "velum/sim/validation_checker.hpp"
+#include "velum/sim/validation_data.hpp"
 #include "velum/sim/validation_quick.hpp"
 
 #include <gtest/gtest.h>
 
 TEST(ValidationCapsuleQuick, DeformationPerCapillaryNumberFollowsSmallDeformationTheory) {
-  auto rows = velum::sim::validate_capsule_shear(true);
+  using namespace velum::sim;
+  const auto dir = validation_case_dir("capsule-shear");
+  auto rows = judge("capsule-shear", measure_validation_case(dir, true),
+                    read_reference_csv(dir / "reference.csv", TableKinds::all), "reference.csv");
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& r : rows) {
     RecordProperty(r.quantity, std::to_string(r.value));

@@ -1,0 +1,144 @@
+#include "velum/sim/validation_case_file.hpp"
+
+#include "velum/config/load.hpp"
+#include "velum/core/error.hpp"
+#include "velum/core/log.hpp"
+#include "velum/sim/case_schema.hpp"
+#include "velum/sim/simulation.hpp"
+#include "velum/sim/validation.hpp"
+#include "velum/sim/validation_expression.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+
+namespace velum::sim {
+
+namespace fs = std::filesystem;
+
+const config::Section& validation_case_schema() {
+  static const config::Section s = [] {
+    config::Section v("How `velum validate` runs a validation case and what it measures.");
+    v.add_string("description").doc("one line for `velum validate --list`");
+    auto& run = v.table_array("run", "one run of case.toml");
+    run.add_string("name").doc("the run's name, used by values and measurements");
+    run.add_choice("variant", {"full", "quick", "both"}).doc("the variants that make this run");
+    run.add_string_array("set")
+        .default_value(std::vector<std::string>{})
+        .doc("overrides of case.toml, as `velum run --set` takes them");
+    auto& value = v.table_array("value", "a named number of a run, for later expressions");
+    value.add_string("name").doc("the name expressions use");
+    value.add_string("run").default_value("").doc("the run it belongs to (empty: every run)");
+    value.add_string("expr").doc("its expression (sim/validation_expression.hpp)");
+    auto& m = v.table_array("measure", "one measured number, judged by reference.csv");
+    m.add_string("quantity").doc("its line in reference.csv");
+    m.add_string("run").doc("the run it is taken from");
+    m.add_string("value").doc("its expression (sim/validation_expression.hpp)");
+    return v;
+  }();
+  return s;
+}
+
+bool has_validation_case_file(const fs::path& dir) {
+  return fs::exists(dir / "validate.toml");
+}
+
+std::string validation_case_description(const fs::path& dir) {
+  return config::load_file(validation_case_schema(), dir / "validate.toml", {})
+      .get<std::string>("description");
+}
+
+namespace {
+
+// The number at `key` of the resolved case ("fluid.bc.y_max.velocity[0]").
+double case_number(const config::Node& root, std::string_view key, const std::string& where) {
+  const config::Node* n = &root;
+  std::size_t b = 0;
+  while (b <= key.size()) {
+    const std::size_t e = std::min(key.find('.', b), key.size());
+    std::string_view part = key.substr(b, e - b);
+    std::size_t index = std::string_view::npos;
+    if (const auto lb = part.find('['); lb != std::string_view::npos && part.back() == ']') {
+      index = std::stoul(std::string(part.substr(lb + 1, part.size() - lb - 2)));
+      part = part.substr(0, lb);
+    }
+    VELUM_CHECK(n->is_table() && n->has(part), "{}: the case has no key '{}' (in 'case.{}')", where,
+                part, key);
+    n = &(*n)[part];
+    if (index != std::string_view::npos) {
+      VELUM_CHECK(n->is_array() && index < n->size(), "{}: 'case.{}': no element {}", where, key,
+                  index);
+      n = &n->at(index);
+    }
+    b = e + 1;
+  }
+  return n->as_float();
+}
+
+template <int Dim>
+void measure_run(const fs::path& dir, const config::Node& c, const config::Node& spec,
+                 const std::string& run, std::vector<Measurement>& out) {
+  Simulation<Dim> sim(c, dir);
+  const fs::path work =
+      fs::temp_directory_path() / fmt::format("velum_validate_{}_{}", dir.filename().string(), run);
+  fs::create_directories(work);
+  sim.run(work);
+  std::map<std::string, double, std::less<>> values;
+  const std::string file = (dir / "validate.toml").string();
+  ExpressionScope scope;
+  scope.name = [&](std::string_view n) {
+    if (n.rfind("case.", 0) == 0) return case_number(c, n.substr(5), file);
+    const auto it = values.find(n);
+    VELUM_CHECK(it != values.end(),
+                "{}: unknown name '{}' (a value of run '{}' named earlier, or "
+                "case.KEY)",
+                file, n, run);
+    return it->second;
+  };
+  scope.history = [&](std::string_view fn, std::string_view column) {
+    const auto& h = sim.history(column);
+    VELUM_CHECK(!h.empty(), "{}: run '{}' sampled no '{}'", file, run, column);
+    return fn == "final" ? h.back() : h.front();
+  };
+  for (const auto& v : spec.array("value"))
+    if (const auto r = v.get<std::string>("run"); r.empty() || r == run)
+      values[v.get<std::string>("name")] =
+          evaluate(v.get<std::string>("expr"), scope, v["expr"].origin());
+  for (const auto& m : spec.array("measure"))
+    if (m.get<std::string>("run") == run)
+      out.push_back(
+          measured(m.get<std::string>("quantity"),
+                   evaluate(m.get<std::string>("value"), scope, m["value"].origin()),
+                   fmt::format("run '{}': t = {:.4g}, {} steps", run, sim.time(), sim.steps())));
+}
+
+} // namespace
+
+std::vector<Measurement> measure_validation_case(const fs::path& dir, bool quick) {
+  const auto spec = config::load_file(validation_case_schema(), dir / "validate.toml", {});
+  std::vector<std::string> names;
+  for (const auto& r : spec.array("run")) names.push_back(r.get<std::string>("name"));
+  for (const auto* table : {"value", "measure"})
+    for (const auto& e : spec.array(table))
+      if (const auto r = e.get<std::string>("run");
+          !(r.empty() && std::string_view(table) == "value") &&
+          std::find(names.begin(), names.end(), r) == names.end())
+        e.fail("run", fmt::format("no [[run]] is named '{}'", e.get<std::string>("run")));
+  std::vector<Measurement> out;
+  for (const auto& r : spec.array("run")) {
+    const std::string variant = r.get<std::string>("variant");
+    if (variant != "both" && (variant == "quick") != quick) continue;
+    std::vector<std::string> overrides = {kFixedPlans[0], kFixedPlans[1]};
+    for (const auto& s : r.get<std::vector<std::string>>("set")) overrides.push_back(s);
+    const auto c = config::load_file(case_schema(), dir / "case.toml", overrides);
+    const std::string name = r.get<std::string>("name");
+    logger("sim")->info("validate {}: run '{}'", dir.filename().string(), name);
+    if (c.get<std::int64_t>("dimension") == 2)
+      measure_run<2>(dir, c, spec, name, out);
+    else
+      measure_run<3>(dir, c, spec, name, out);
+  }
+  return out;
+}
+
+} // namespace velum::sim

@@ -1,0 +1,67 @@
+// The expressions of validate.toml (sim/validation_expression.hpp): precedence, left-to-right
+// order (bit for bit as the C++ it replaces), names, history functions, clear errors.
+#include "velum/core/error.hpp"
+#include "velum/sim/validation_expression.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+using namespace velum;
+using namespace velum::sim;
+
+namespace {
+ExpressionScope scope() {
+  ExpressionScope s;
+  s.name = [](std::string_view n) {
+    if (n == "case.fluid.nu") return 0.1;
+    if (n == "case.membrane[0].force[0].E") return 32.0;
+    if (n == "Ca") return 1.0 / 120.0;
+    throw Error("unknown name " + std::string(n));
+  };
+  s.history = [](std::string_view fn, std::string_view col) {
+    if (col != "shape.D") throw Error("no probe column " + std::string(col));
+    return fn == "final" ? 0.0175 : 0.0;
+  };
+  return s;
+}
+double eval(const char* e) {
+  return evaluate(e, scope(), "validate.toml:3");
+}
+std::string error_of(const char* e) {
+  try {
+    (void)eval(e);
+  } catch (const Error& x) {
+    return x.what();
+  }
+  return {};
+}
+} // namespace
+
+TEST(ValidationExpression, ArithmeticInTheOrderWritten) {
+  EXPECT_DOUBLE_EQ(eval("1 + 2 * 3"), 7.0);
+  EXPECT_DOUBLE_EQ(eval("(1 + 2) * 3"), 9.0);
+  EXPECT_DOUBLE_EQ(eval("8 / 4 / 2"), 1.0);
+  EXPECT_DOUBLE_EQ(eval("-2 * -3"), 6.0);
+  EXPECT_DOUBLE_EQ(eval("1e-3 * 2.5E2"), 0.25);
+  EXPECT_DOUBLE_EQ(eval("abs(1 - 3)"), 2.0);
+  // Left to right, as C++ evaluates a * b * c / d: the same double, not merely a close one.
+  const double mu = 0.1, sr = 0.1, a = 1.0, Eh = 32.0;
+  EXPECT_EQ(eval("case.fluid.nu * 0.1 * 1.0 / (3.0 * case.membrane[0].force[0].E / 8.0)"),
+            mu * sr * a / (3.0 * Eh / 8.0));
+  EXPECT_EQ(eval("final(shape.D) / Ca"), 0.0175 / (1.0 / 120.0));
+  EXPECT_EQ(eval("first(shape.D)"), 0.0);
+}
+
+TEST(ValidationExpression, ErrorsSayWhereAndWhat) {
+  EXPECT_NE(error_of("1 +").find("validate.toml:3: '1 +': expected a name at column 4"),
+            std::string::npos)
+      << error_of("1 +");
+  EXPECT_NE(error_of("(1 + 2").find("expected ')'"), std::string::npos);
+  EXPECT_NE(error_of("1 2").find("expected an operator or the end at column 3"), std::string::npos);
+  EXPECT_NE(error_of("mean(shape.D)").find("unknown function 'mean' (known: abs, final, first)"),
+            std::string::npos);
+  EXPECT_NE(error_of("final(shape.X)").find("no probe column shape.X"), std::string::npos);
+  EXPECT_NE(error_of("Cb * 2").find("unknown name Cb"), std::string::npos);
+}
