@@ -8,7 +8,6 @@
 #include "velum/sim/validation_case_file.hpp"
 #include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
-#include "velum/sim/validation_flag.hpp"
 #include "velum/sim/validation_fsi.hpp"
 #include "velum/sim/validation_quick.hpp"
 #include "velum/structure/validation.hpp"
@@ -77,8 +76,6 @@ const std::vector<ValidationCase>& validation_cases() {
         validate_two_filaments);
     add("stiff-limit", "very stiff clamped filament vs the same plate as a rigid body",
         validate_stiff_limit);
-    add("flag-huang-sung2010", "3D flapping flag in a uniform flow vs Huang & Sung 2010",
-        validate_flag_huang_sung2010);
     // Cases as data: validation/<name>/validate.toml (sim/validation_case_file.hpp).
     auto add_data = [&](std::string name) {
       std::string doc;
@@ -93,6 +90,7 @@ const std::vector<ValidationCase>& validation_cases() {
       };
       v.push_back(std::move(c));
     };
+    add_data("flag-huang-sung2010");
     add_data("capsule-shear");
     return v;
   }();

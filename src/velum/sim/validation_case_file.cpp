@@ -5,12 +5,17 @@
 #include "velum/core/log.hpp"
 #include "velum/sim/case_schema.hpp"
 #include "velum/sim/simulation.hpp"
+#include "velum/sim/time_series.hpp"
 #include "velum/sim/validation.hpp"
 #include "velum/sim/validation_expression.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
+#include <limits>
 #include <map>
+#include <numeric>
 
 namespace velum::sim {
 
@@ -77,13 +82,13 @@ double case_number(const config::Node& root, std::string_view key, const std::st
 
 template <int Dim>
 void measure_run(const fs::path& dir, const config::Node& c, const config::Node& spec,
-                 const std::string& run, std::vector<Measurement>& out) {
+                 const std::string& run, std::map<std::string, double, std::less<>>& values,
+                 std::vector<Measurement>& out) {
   Simulation<Dim> sim(c, dir);
   const fs::path work =
       fs::temp_directory_path() / fmt::format("velum_validate_{}_{}", dir.filename().string(), run);
   fs::create_directories(work);
   sim.run(work);
-  std::map<std::string, double, std::less<>> values;
   const std::string file = (dir / "validate.toml").string();
   ExpressionScope scope;
   scope.name = [&](std::string_view n) {
@@ -95,10 +100,24 @@ void measure_run(const fs::path& dir, const config::Node& c, const config::Node&
                 file, n, run);
     return it->second;
   };
-  scope.history = [&](std::string_view fn, std::string_view column) {
-    const auto& h = sim.history(column);
-    VELUM_CHECK(!h.empty(), "{}: run '{}' sampled no '{}'", file, run, column);
-    return fn == "final" ? h.back() : h.front();
+  const auto& t = sim.history()[0];
+  scope.history = [&](const HistoryCall& call) {
+    const auto& h = sim.history(call.columns[0]);
+    VELUM_CHECK(!h.empty(), "{}: run '{}' sampled no '{}'", file, run, call.columns[0]);
+    const std::string_view fn = call.function;
+    if (fn == "final") return h.back();
+    if (fn == "first") return h.front();
+    if (fn == "min") return *std::min_element(h.begin(), h.end());
+    if (fn == "max") return *std::max_element(h.begin(), h.end());
+    if (fn == "sum") return std::accumulate(h.begin(), h.end(), 0.0);
+    const int periods = call.numbers.size() > 1 ? static_cast<int>(call.numbers[1]) : 0;
+    if (fn == "period_mean") {
+      const auto s = analyse_signal(t, sim.history(call.columns[1]), call.numbers[0], periods);
+      return s.n_periods > 0 ? mean_over(t, h, s.t_begin, s.t_end)
+                             : std::numeric_limits<double>::quiet_NaN();
+    }
+    const auto s = analyse_signal(t, h, call.numbers[0], periods);
+    return fn == "amplitude" ? s.amplitude : fn == "frequency" ? s.frequency : s.mean;
   };
   for (const auto& v : spec.array("value"))
     if (const auto r = v.get<std::string>("run"); r.empty() || r == run)
@@ -125,6 +144,8 @@ std::vector<Measurement> measure_validation_case(const fs::path& dir, bool quick
           std::find(names.begin(), names.end(), r) == names.end())
         e.fail("run", fmt::format("no [[run]] is named '{}'", e.get<std::string>("run")));
   std::vector<Measurement> out;
+  // Named values, kept from run to run: a later run may compare with an earlier one.
+  std::map<std::string, double, std::less<>> values;
   for (const auto& r : spec.array("run")) {
     const std::string variant = r.get<std::string>("variant");
     if (variant != "both" && (variant == "quick") != quick) continue;
@@ -134,9 +155,9 @@ std::vector<Measurement> measure_validation_case(const fs::path& dir, bool quick
     const std::string name = r.get<std::string>("name");
     logger("sim")->info("validate {}: run '{}'", dir.filename().string(), name);
     if (c.get<std::int64_t>("dimension") == 2)
-      measure_run<2>(dir, c, spec, name, out);
+      measure_run<2>(dir, c, spec, name, values, out);
     else
-      measure_run<3>(dir, c, spec, name, out);
+      measure_run<3>(dir, c, spec, name, values, out);
   }
   return out;
 }

@@ -12,6 +12,16 @@ namespace velum::sim {
 
 namespace {
 
+// The history functions: how many columns, then how many numbers each takes.
+struct HistoryFunction {
+  std::string_view name;
+  int columns, min_numbers, max_numbers;
+};
+constexpr HistoryFunction kHistoryFunctions[] = {
+    {"final", 1, 0, 0},     {"first", 1, 0, 0}, {"min", 1, 0, 0},
+    {"max", 1, 0, 0},       {"sum", 1, 0, 0},   {"amplitude", 1, 1, 2},
+    {"frequency", 1, 1, 2}, {"mean", 1, 1, 2},  {"period_mean", 2, 1, 2}};
+
 // Recursive descent over the grammar of validation_expression.hpp.
 class Parser {
 public:
@@ -100,13 +110,25 @@ private:
       if (!eat(')')) fail("')'");
       return std::abs(v);
     }
-    if (n == "final" || n == "first") {
-      const std::string_view column = name();
-      if (!eat(')')) fail("')'");
-      return scope_.history(n, column);
+    for (const auto& f : kHistoryFunctions) {
+      if (n != f.name) continue;
+      HistoryCall call{n, {}, {}};
+      for (int k = 0; k < f.columns; ++k) {
+        if (k > 0 && !eat(',')) fail("',' and a column");
+        call.columns.push_back(name());
+      }
+      while (eat(',')) call.numbers.push_back(sum());
+      if (!eat(')')) fail("',' or ')'");
+      const int got = static_cast<int>(call.numbers.size());
+      if (got < f.min_numbers || got > f.max_numbers)
+        throw Error(fmt::format("{}: '{}': {}() takes {} column{} and {} to {} numbers, not {}",
+                                where_, s_, n, f.columns, f.columns == 1 ? "" : "s", f.min_numbers,
+                                f.max_numbers, got));
+      return scope_.history(call);
     }
-    throw Error(
-        fmt::format("{}: '{}': unknown function '{}' (known: abs, final, first)", where_, s_, n));
+    std::string known = "abs";
+    for (const auto& f : kHistoryFunctions) known += fmt::format(", {}", f.name);
+    throw Error(fmt::format("{}: '{}': unknown function '{}' (known: {})", where_, s_, n, known));
   }
 
   std::string_view s_;

@@ -6,21 +6,35 @@
 ///
 /// Grammar: `+ - * /` (left to right, `*` `/` before `+` `-`), unary `-`, parentheses, numbers;
 /// names: `case.KEY` (a number of the resolved case, KEY as `--set` writes it, e.g.
-/// `case.fluid.bc.y_max.velocity[0]`) or a value named earlier; functions `abs(x)`, and of a probe
-/// history column (as probes.csv names it): `final(col)` (the last sample), `first(col)`.
+/// `case.fluid.bc.y_max.velocity[0]`) or a value named earlier; `abs(x)`; and functions of the
+/// probe history columns (COL, named as probes.csv names them), with numbers after them:
+/// - `final(COL)`, `first(COL)`, `min(COL)`, `max(COL)`, `sum(COL)` over every sample;
+/// - `amplitude(COL, t0[, N])`, `frequency(COL, t0[, N])`, `mean(COL, t0[, N])`: the period
+///   analysis of summary.json (sim/time_series.hpp, analyse_signal) of COL for t >= t0 over its
+///   last N periods (all without N);
+/// - `period_mean(COL, REF, t0[, N])`: the time average of COL over the whole periods that
+///   analyse REF (as above) finds; not a number when REF has none.
 /// Evaluated in double precision in exactly the order written, so an expression reproduces the
 /// C++ it replaces bit for bit when it is written in the same order.
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace velum::sim {
+
+/// A call of a history function: its name, its columns and its numbers.
+struct HistoryCall {
+  std::string_view function;
+  std::vector<std::string_view> columns;
+  std::vector<double> numbers;
+};
 
 /// What an expression's names and history functions resolve to; each throws velum::Error for an
 /// unknown name or column.
 struct ExpressionScope {
   std::function<double(std::string_view name)> name;
-  std::function<double(std::string_view function, std::string_view column)> history;
+  std::function<double(const HistoryCall& call)> history;
 };
 
 /// The value of `expr`; a syntax error names `where` (e.g. "validate.toml:12: value"), the

@@ -20,9 +20,13 @@ ExpressionScope scope() {
     if (n == "Ca") return 1.0 / 120.0;
     throw Error("unknown name " + std::string(n));
   };
-  s.history = [](std::string_view fn, std::string_view col) {
-    if (col != "shape.D") throw Error("no probe column " + std::string(col));
-    return fn == "final" ? 0.0175 : 0.0;
+  s.history = [](const HistoryCall& c) {
+    for (auto col : c.columns)
+      if (col != "shape.D" && col != "tail.y") throw Error("no probe column " + std::string(col));
+    if (c.function == "period_mean")
+      return c.numbers[0] + 10.0 * static_cast<double>(c.numbers.size());
+    if (c.function == "amplitude") return c.numbers.size() == 2 ? c.numbers[1] : -1.0;
+    return c.function == "final" ? 0.0175 : 0.0;
   };
   return s;
 }
@@ -52,6 +56,10 @@ TEST(ValidationExpression, ArithmeticInTheOrderWritten) {
             mu * sr * a / (3.0 * Eh / 8.0));
   EXPECT_EQ(eval("final(shape.D) / Ca"), 0.0175 / (1.0 / 120.0));
   EXPECT_EQ(eval("first(shape.D)"), 0.0);
+  // Columns first, then numbers, which are expressions.
+  EXPECT_EQ(eval("amplitude(tail.y, 60, 2 * 2)"), 4.0);
+  EXPECT_EQ(eval("amplitude(tail.y, 60)"), -1.0);
+  EXPECT_EQ(eval("2.0 * period_mean(shape.D, tail.y, 7)"), 2.0 * 17.0);
 }
 
 TEST(ValidationExpression, ErrorsSayWhereAndWhat) {
@@ -60,8 +68,12 @@ TEST(ValidationExpression, ErrorsSayWhereAndWhat) {
       << error_of("1 +");
   EXPECT_NE(error_of("(1 + 2").find("expected ')'"), std::string::npos);
   EXPECT_NE(error_of("1 2").find("expected an operator or the end at column 3"), std::string::npos);
-  EXPECT_NE(error_of("mean(shape.D)").find("unknown function 'mean' (known: abs, final, first)"),
+  EXPECT_NE(error_of("median(shape.D)").find("unknown function 'median' (known: abs, final, "),
             std::string::npos);
+  EXPECT_NE(error_of("mean(shape.D)").find("mean() takes 1 column and 1 to 2 numbers, not 0"),
+            std::string::npos)
+      << error_of("mean(shape.D)");
+  EXPECT_NE(error_of("period_mean(shape.D, 7)").find("expected a name"), std::string::npos);
   EXPECT_NE(error_of("final(shape.X)").find("no probe column shape.X"), std::string::npos);
   EXPECT_NE(error_of("Cb * 2").find("unknown name Cb"), std::string::npos);
 }

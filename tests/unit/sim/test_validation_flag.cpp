@@ -2,13 +2,20 @@
 // flapping and never intersect itself, and each value matches its recorded value
 // (validation/flag-huang-sung2010/quick-reference.csv; the full check is `velum validate
 // flag-huang-sung2010`, L/h = 32, 5 % against Huang & Sung).
-#include "velum/sim/validation_flag.hpp"
+// The case is data (validation/flag-huang-sung2010/validate.toml), judged against its
+// reference.csv as `velum validate` does.
+#include "velum/sim/validation_case_file.hpp"
+#include "velum/sim/validation_checker.hpp"
+#include "velum/sim/validation_data.hpp"
 #include "velum/sim/validation_quick.hpp"
 
 #include <gtest/gtest.h>
 
 TEST(ValidationFlagQuick, FlagFlapsWithoutSelfIntersection) {
-  auto rows = velum::sim::validate_flag_huang_sung2010(true);
+  using namespace velum::sim;
+  const auto dir = validation_case_dir("flag-huang-sung2010");
+  auto rows = judge("flag-huang-sung2010", measure_validation_case(dir, true),
+                    read_reference_csv(dir / "reference.csv", TableKinds::all), "reference.csv");
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(velum::verdict(rows[2]), velum::Verdict::pass) << "no self-intersection";
   // St within 20 % of the published 0.263 at this coarse grid (0.223 measured).
