@@ -2,6 +2,7 @@
 
 #include "velum/core/error.hpp"
 #include "velum/core/strings.hpp"
+#include "velum/ibm/forced_step.hpp"
 
 #include <cmath>
 
@@ -179,16 +180,15 @@ template <int Dim>
 std::vector<BodyLoad<Dim>> step_with_bodies(fluid::NavierStokes<Dim>& ns,
                                             DirectForcing<Dim>& forcing, Markers<Dim>& markers,
                                             const std::vector<RigidBody<Dim>>& bodies) {
-  ns.predict();
-  const double t_old = ns.time(), t_new = t_old + ns.dt();
-  for (const auto& b : bodies) b.place(markers, t_new);
-  forcing.force_and_solve_viscous(markers);
-  ns.project();
-  ns.finish_step();
+  ForcedStepHooks hooks;
+  hooks.place = [&](double t_new) {
+    for (const auto& b : bodies) b.place(markers, t_new);
+  };
+  const StepTimes t = forced_step(ns, &forcing, &markers, hooks);
   std::vector<BodyLoad<Dim>> loads;
   loads.reserve(bodies.size());
   for (const auto& b : bodies)
-    loads.push_back(b.load(forcing, markers, ns.params().density, t_old, t_new));
+    loads.push_back(b.load(forcing, markers, ns.params().density, t.old_time, t.new_time));
   return loads;
 }
 

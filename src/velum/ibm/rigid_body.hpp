@@ -97,9 +97,9 @@ inline double force_coefficient(double force, double rho, double speed, double r
   return 2.0 * force / (rho * speed * speed * reference);
 }
 
-/// One fluid step with prescribed rigid bodies, in Uhlmann's order (method.md §Forcing
-/// sequence): predict → markers to t^{n+1} → apply → viscous solve → projection → finish;
-/// returns the load on each body (indexed like `bodies`).
+/// One fluid step with prescribed rigid bodies (forced_step(), method.md §Forcing sequence), the
+/// bodies' markers placed at t^{n+1}; returns the load on each body over the step (I.12),
+/// indexed like `bodies`.
 template <int Dim>
 std::vector<BodyLoad<Dim>> step_with_bodies(fluid::NavierStokes<Dim>& ns,
                                             DirectForcing<Dim>& forcing, Markers<Dim>& markers,

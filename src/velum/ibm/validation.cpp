@@ -2,6 +2,7 @@
 
 #include "velum/core/error.hpp"
 #include "velum/core/log.hpp"
+#include "velum/ibm/forced_step.hpp"
 #include "velum/ibm/rigid_body.hpp"
 #include "velum/mesh/generators.hpp"
 
@@ -105,27 +106,22 @@ double max_slip(const DirectForcing<Dim>& forcing, const Markers<Dim>& m, double
   return s;
 }
 
-// One step of Uhlmann's sequence with timing of the IB part (same order as step_with_bodies).
+// One step of Uhlmann's sequence (forced_step) with the IB part's time added to `ibm_s`.
 // `slip_viscous` (optional) receives max_l |U_l − I u*| after the viscous solve, before the
 // projection: where the slip after the step comes from (method.md §Forcing sequence).
 template <int Dim>
 BodyLoad<Dim> timed_step(fluid::NavierStokes<Dim>& ns, DirectForcing<Dim>& forcing,
                          Markers<Dim>& markers, const RigidBody<Dim>& body, double& ibm_s,
                          double* slip_viscous = nullptr) {
-  ns.predict();
-  const double t_old = ns.time(), t_new = t_old + ns.dt();
-  auto t0 = Clock::now();
-  body.place(markers, t_new);
-  forcing.before_viscous(markers);
-  ibm_s += seconds_since(t0);
-  ns.solve_viscous();
-  t0 = Clock::now();
-  forcing.after_viscous(markers); // method.md (I.7b); a no-op in Uhlmann's order
-  ibm_s += seconds_since(t0);
-  if (slip_viscous != nullptr) *slip_viscous = max_slip(forcing, markers);
-  ns.project();
-  ns.finish_step();
-  return body.load(forcing, markers, ns.params().density, t_old, t_new);
+  StageTimers timers;
+  ForcedStepHooks hooks;
+  hooks.place = [&](double t_new) { body.place(markers, t_new); };
+  if (slip_viscous != nullptr)
+    hooks.after_viscous = [&] { *slip_viscous = max_slip(forcing, markers); };
+  hooks.timers = &timers;
+  const StepTimes t = forced_step(ns, &forcing, &markers, hooks);
+  ibm_s += timers.stages().at(kForcingStage).seconds;
+  return body.load(forcing, markers, ns.params().density, t.old_time, t.new_time);
 }
 
 // Whole lift periods between the first and last upward zero crossing of cl − mean in [t0, end].
@@ -337,11 +333,9 @@ OscillatingResult oscillating_run(const OscillatingParams& p) {
     if (p.internal_term) {
       load = timed_step(ns, forcing, markers, body, ibm_s);
     } else {
-      ns.predict();
-      body.place(markers, ns.time() + ns.dt());
-      forcing.force_and_solve_viscous(markers);
-      ns.project();
-      ns.finish_step();
+      ForcedStepHooks hooks;
+      hooks.place = [&](double t_new) { body.place(markers, t_new); };
+      forced_step(ns, &forcing, &markers, hooks);
       load = forcing.load(markers, body.index(), body.centre(ns.time()));
     }
     r.t.push_back(ns.time());
