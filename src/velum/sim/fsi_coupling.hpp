@@ -1,0 +1,98 @@
+#pragma once
+/// \file FsiCoupling<Dim>: the stages of one time step of a case's modules, in the order of
+/// docs/method.md (C.1)–(C.7). With a fluid: the forced fluid step (ibm::forced_step) with the
+/// membranes' markers and targets at t^n (C.2, C.2') and the rigid bodies at t^{n+1} (I.14),
+/// then the loads on the bodies (I.12) and membranes (C.5), contact (C.7) and the structure
+/// advance (C.6). Without one: contact and the structure advance.
+#include "velum/config/node.hpp"
+#include "velum/core/timer.hpp"
+#include "velum/fluid/navier_stokes.hpp"
+#include "velum/ibm/forcing.hpp"
+#include "velum/ibm/markers.hpp"
+#include "velum/sim/body_setup.hpp"
+#include "velum/sim/contact.hpp"
+#include "velum/sim/membrane_setup.hpp"
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace velum::sim {
+
+/// Per-membrane buffers of the coupling, allocated once (markers of one membrane).
+template <int Dim>
+struct MarkerWork {
+  std::vector<Vec<Dim>> position, velocity;
+  std::vector<double> volume;    ///< ΔV_l
+  std::vector<Vec<Dim>> load;    ///< −ρ_f F_l ΔV_l on the structure
+  std::vector<Vec<Dim>> x_start; ///< node positions before the last structure advance
+  std::vector<Vec<Dim>> v_mean;  ///< node velocities averaged over the last advance
+  bool have_mean = false;
+  typename structure::SolverInterface<Dim>::Snapshot snapshot; ///< state before a trial step
+  double work = 0.0; ///< Σ_steps Σ_i F_i^hyd · (x_i^{n+1} − x_i^n): work of the fluid [J(/m)]
+};
+
+template <int Dim>
+class FsiCoupling {
+public:
+  /// Couples `membranes` and `bodies` (storage that outlives this object and is not resized)
+  /// through `fluid` (nullptr: the structure alone, or a case built only to be checked).
+  FsiCoupling(std::span<MembraneSetup<Dim>> membranes, std::span<BodySetup<Dim>> bodies,
+              fluid::NavierStokes<Dim>* fluid);
+
+  /// Markers and direct forcing for the membranes and bodies immersed in the fluid on `grid`,
+  /// with the `[fluid]` table's forcing (checked_forcing()); `predict_targets`: coupling.targets
+  /// = "predicted" (C.2'). Throws velum::Error naming the membrane or body and the first of its
+  /// markers outside a non-periodic side of the domain at t = 0 (later steps:
+  /// DirectForcing::check_inside). Without a fluid solver (a case being checked) only the
+  /// markers are made.
+  void immerse(const config::Node& fluid_table, const fluid::GridSpec<Dim>& grid,
+               bool predict_targets);
+  /// Contact between membranes (C.7), held with the load over each step.
+  void set_contact(std::unique_ptr<Contact<Dim>> contact) { contact_ = std::move(contact); }
+
+  /// One step: with a fluid, of the fluid's dt, the stages (C.1)–(C.7); without, of `max_dt`,
+  /// contact and the structure advance. Returns the dt taken; each stage is timed in `timers`.
+  double step(double max_dt, StageTimers& timers);
+
+  /// The fluid's load on each rigid body over the last step (I.12).
+  const std::vector<ibm::BodyLoad<Dim>>& body_loads() const { return body_loads_; }
+  /// The contact force of the last step per membrane and node (zero when contact is off).
+  std::vector<std::vector<Vec<Dim>>>& contact_forces() { return contact_force_; }
+  const std::vector<std::vector<Vec<Dim>>>& contact_forces() const { return contact_force_; }
+  /// The coupling buffers of each membrane (empty without markers).
+  std::vector<MarkerWork<Dim>>& marker_work() { return work_; }
+  const std::vector<MarkerWork<Dim>>& marker_work() const { return work_; }
+  /// The direct forcing (nullptr: nothing immersed, or no fluid solver) and its markers.
+  ibm::DirectForcing<Dim>* forcing() { return forcing_.get(); }
+  const ibm::DirectForcing<Dim>* forcing() const { return forcing_.get(); }
+  const ibm::Markers<Dim>* markers() const { return markers_.get(); }
+
+private:
+  /// (C.2) each membrane's markers, target velocities and volumes at t^n into the marker set.
+  void place_membrane_markers();
+  /// (C.2') targets from a trial structure step with the last load (coupling.targets).
+  void predicted_targets(std::size_t b, double dt);
+  /// (C.5)–(C.7) the membranes' loads, contact, and their advance over `dt`.
+  void advance_membranes(double dt);
+  /// Adds the contact forces at the current positions to each membrane's external forces.
+  void apply_contact();
+
+  std::span<MembraneSetup<Dim>> membranes_;
+  std::span<BodySetup<Dim>> bodies_; ///< after the membranes in markers_
+  fluid::NavierStokes<Dim>* fluid_ = nullptr;
+  std::unique_ptr<ibm::Markers<Dim>> markers_;
+  std::unique_ptr<ibm::DirectForcing<Dim>> forcing_;
+  std::vector<MarkerWork<Dim>> work_;
+  std::vector<ibm::BodyLoad<Dim>> body_loads_; ///< (I.12), over the last step
+  double h_ = 0.0;                             ///< grid spacing (the IBM needs it uniform)
+  bool predict_targets_ = false;               ///< coupling.targets = "predicted"
+  /// [contact] between membranes (C.7): the force of the last step per membrane and node, held
+  /// with the hydrodynamic load over the step's sub-steps; zero (and unused) when off.
+  std::unique_ptr<Contact<Dim>> contact_;
+  std::vector<std::vector<Vec<Dim>>> contact_force_;
+  std::vector<std::span<const Vec<Dim>>> contact_x_; ///< apply_contact's views, kept allocated
+  std::vector<std::span<Vec<Dim>>> contact_f_;
+};
+
+} // namespace velum::sim

@@ -1,0 +1,543 @@
+#include "velum/sim/probes.hpp"
+
+#include "velum/core/strings.hpp"
+#include "velum/mesh/self_intersection.hpp"
+#include "velum/mesh/shape.hpp"
+#include "velum/sim/axes.hpp"
+#include "velum/sim/fsi_coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string_view>
+
+namespace velum::sim {
+
+namespace {
+
+using Row = std::vector<double>;
+
+// What a membrane or fluid quantity probes.
+enum class Target {
+  nodes,    // a node or the mean over a patch of one membrane
+  membrane, // one membrane as a whole
+  fluid,    // the fluid at a point
+};
+
+// Further checks and settings of a probe's table (beyond those of its target).
+template <int Dim>
+using Prepare = void (*)(const config::Node& p, const ProbeTargets<Dim>& tg, ProbeSpec& s);
+
+// One quantity of a membrane or of the fluid: its target, its columns (suffixes "<prefix>.<c>";
+// none: one column "<prefix>") and its sampler; optionally the default prefix's label
+// "<membrane>.<label>" (else its name), a fluid it needs ("<what> needs a fluid" when the case
+// has none), and further checks and settings of its table.
+template <int Dim>
+struct Quantity {
+  Quantity(std::string_view n, Target t, std::vector<std::string> c, ProbeSampler<Dim> f)
+      : name(n), target(t), columns(std::move(c)), sample(f) {}
+  Quantity&& labelled(std::string_view l) && {
+    label = l;
+    return std::move(*this);
+  }
+  Quantity&& needing_fluid(const char* what) && {
+    needs_fluid = what;
+    return std::move(*this);
+  }
+  Quantity&& prepared_by(Prepare<Dim> f) && {
+    prepare = f;
+    return std::move(*this);
+  }
+
+  std::string_view name;
+  Target target;
+  std::vector<std::string> columns;
+  ProbeSampler<Dim> sample;
+  std::string_view label;
+  const char* needs_fluid = nullptr;
+  Prepare<Dim> prepare = nullptr;
+};
+
+// One quantity of a rigid body (the centre's motion or the fluid's load, (I.12)).
+template <int Dim>
+struct BodyQuantity {
+  BodyQuantity(std::string_view n, std::vector<std::string> c, ProbeSampler<Dim> f,
+               Prepare<Dim> g = nullptr)
+      : name(n), columns(std::move(c)), sample(f), prepare(g) {}
+
+  std::string_view name;
+  std::vector<std::string> columns;
+  ProbeSampler<Dim> sample;
+  Prepare<Dim> prepare;
+};
+
+template <int Dim>
+std::vector<std::string> axes() {
+  std::vector<std::string> a;
+  for (int d = 0; d < Dim; ++d) a.emplace_back(axis_name(d));
+  return a;
+}
+
+template <int Dim>
+Vec<Dim> point_of(const ProbeSpec& p) {
+  Vec<Dim> x;
+  for (int d = 0; d < Dim; ++d) x[d] = p.point[static_cast<std::size_t>(d)];
+  return x;
+}
+
+template <int Dim>
+const MembraneSetup<Dim>& setup_of(const ProbeSources<Dim>& at, const ProbeSpec& p) {
+  return at.membranes[static_cast<std::size_t>(p.membrane)];
+}
+
+// The contact force of the probe's membrane (zero when contact is off).
+template <int Dim>
+const std::vector<Vec<Dim>>& contact_of(const ProbeSources<Dim>& at, const ProbeSpec& p) {
+  return at.coupling->contact_forces()[static_cast<std::size_t>(p.membrane)];
+}
+
+template <int Dim>
+void push(const Vec<Dim>& v, Row& row) {
+  for (int d = 0; d < Dim; ++d) row.push_back(v[d]);
+}
+
+// force_coefficient: 2 / (ρ_f U² L_ref) of the hydrodynamic force.
+template <int Dim>
+void coefficient_scale(const config::Node& p, const ProbeTargets<Dim>& tg, ProbeSpec& s) {
+  const double U = p.get<double>("reference_speed");
+  s.scale = 2.0 / (tg.fluid_density * U * U * p.get<double>("reference_length"));
+}
+
+// Distance from point p to segment [a, b].
+template <int Dim>
+double point_segment_distance(const Vec<Dim>& p, const Vec<Dim>& a, const Vec<Dim>& b) {
+  const Vec<Dim> ab = b - a;
+  const double len2 = dot(ab, ab);
+  const double t = len2 > 0.0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return norm(p - (a + ab * t));
+}
+// Do the 2D segments [a, b] and [c, d] cross (proper intersection: strict sign changes)?
+bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  auto orient = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+    return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+  };
+  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a),
+               o4 = orient(c, d, b);
+  return o1 * o2 < 0.0 && o3 * o4 < 0.0;
+}
+
+// Smallest distance from membrane b's nodes to another membrane's edges, and (2D) the number of
+// crossing edge pairs between b and the others. Brute force over node–edge pairs: a diagnostic,
+// sampled at probe times only.
+template <int Dim>
+std::pair<double, long> membrane_gap(std::span<const MembraneSetup<Dim>> membranes, std::size_t b) {
+  const auto& m = membranes[b].model().membrane();
+  double dmin = std::numeric_limits<double>::infinity();
+  long crossings = 0;
+  for (std::size_t o = 0; o < membranes.size(); ++o) {
+    if (o == b) continue;
+    const auto& q = membranes[o].model().membrane();
+    const auto& edges = q.topology().edges();
+    for (const auto& x : m.positions())
+      for (const auto& e : edges)
+        dmin =
+            std::min(dmin, point_segment_distance<Dim>(x, q.positions()[e.a], q.positions()[e.b]));
+    if constexpr (Dim == 2)
+      for (const auto& e : m.topology().edges())
+        for (const auto& f : edges)
+          crossings += segments_cross(m.positions()[e.a], m.positions()[e.b], q.positions()[f.a],
+                                      q.positions()[f.b]);
+  }
+  return {dmin, crossings};
+}
+
+// The mean of a nodal value over the probe's nodes (one node or a patch).
+template <int Dim, class Value>
+void sample_nodes(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row, Value value) {
+  const auto& setup = setup_of(at, p);
+  Vec<Dim> acc{};
+  for (int n : p.nodes) acc += value(setup, static_cast<std::size_t>(n));
+  acc /= static_cast<double>(p.nodes.size());
+  push(acc, row);
+}
+
+// The hydrodynamic part of a membrane's external load (the contact force subtracted).
+template <int Dim>
+void sample_hydro_force(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  Vec<Dim> f{};
+  const auto& ext = setup_of(at, p).model().external_forces();
+  const auto& con = contact_of(at, p);
+  for (std::size_t i = 0; i < ext.size(); ++i) f += ext[i] - con[i];
+  for (int d = 0; d < Dim; ++d) row.push_back(f[d] * p.scale);
+}
+
+// The equivalent ellipse / ellipsoid of the enclosed region, method mesh.md (M.3)–(M.6), and
+// the membrane's spin.
+template <int Dim>
+void sample_shape(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  const auto& m = setup_of(at, p).model().membrane();
+  const auto e = mesh::equivalent_ellipsoid<Dim>(m.topology(), m.positions());
+  row.push_back(e.deformation);
+  row.push_back(e.inclination * 180.0 / std::numbers::pi);
+  for (int k = 0; k < Dim; ++k) row.push_back(e.semi_axes[static_cast<std::size_t>(k)]);
+  row.push_back(e.volume);
+  for (int d = 0; d < Dim; ++d) row.push_back(e.centroid[d]);
+  // Spin: the rigid rotation about z through the centroid that fits the node velocities
+  // best (least squares), Σ ((x − c) × v)_z / Σ |(x − c)_xy|²: the tank-treading rate,
+  // averaged over the whole membrane rather than read off one node.
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < m.positions().size(); ++i) {
+    const double rx = m.positions()[i][0] - e.centroid[0];
+    const double ry = m.positions()[i][1] - e.centroid[1];
+    num += rx * m.velocities()[i][1] - ry * m.velocities()[i][0];
+    den += rx * rx + ry * ry;
+  }
+  row.push_back(den > 0.0 ? num / den : 0.0);
+}
+
+template <int Dim>
+std::vector<std::string> shape_columns() {
+  std::vector<std::string> cols{"D", "inclination_deg", "a_max"};
+  if (Dim == 3) cols.push_back("a_mid");
+  cols.insert(cols.end(), {"a_min", Dim == 2 ? "enclosed_area" : "enclosed_volume"});
+  for (int d = 0; d < Dim; ++d) cols.push_back(fmt::format("centroid.{}", axis_name(d)));
+  cols.push_back("spin");
+  return cols;
+}
+
+// The fluid's power on a membrane, Σ F_i^hyd · v_i (the contact force subtracted).
+template <int Dim>
+void sample_hydro_power(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  const auto& setup = setup_of(at, p);
+  const auto& v = setup.model().membrane().velocities();
+  const auto& ext = setup.model().external_forces();
+  const auto& con = contact_of(at, p);
+  double pw = 0.0;
+  for (std::size_t i = 0; i < ext.size(); ++i) pw += dot(ext[i] - con[i], v[i]);
+  row.push_back(pw);
+}
+
+// The no-slip residual of the last forcing (C.3): the fluid velocity after the whole step
+// (projection included) at the markers the forcing used, against their targets.
+template <int Dim>
+void sample_slip(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  double rms = 0.0, mx = 0.0;
+  const auto* forcing = at.coupling->forcing();
+  const auto& work = at.coupling->marker_work();
+  if (forcing && !work.empty()) {
+    const auto& w = work[static_cast<std::size_t>(p.membrane)];
+    if (!w.position.empty() && at.step > 0) {
+      const auto u = forcing->interpolate_velocity(w.position);
+      for (std::size_t l = 0; l < u.size(); ++l) {
+        const double e = norm(u[l] - w.velocity[l]);
+        rms += e * e;
+        mx = std::max(mx, e);
+      }
+      rms = std::sqrt(rms / static_cast<double>(u.size()));
+    }
+  }
+  row.push_back(rms);
+  row.push_back(mx);
+}
+
+// Intersecting triangle pairs and the smallest gap between parts `radius` apart at rest (3D).
+template <int Dim>
+void sample_self_contact(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  if constexpr (Dim == 3) {
+    const auto& setup = setup_of(at, p);
+    const auto& m = setup.model().membrane();
+    mesh::SelfIntersectionOptions o;
+    o.min_rest_separation = p.radius;
+    o.rest = setup.reference;
+    const auto r = mesh::self_intersection({m.positions(), m.topology_ptr()}, o);
+    row.push_back(static_cast<double>(r.n_intersections));
+    row.push_back(r.min_gap);
+  }
+}
+template <int Dim>
+void prepare_self_contact(const config::Node& p, const ProbeTargets<Dim>&, ProbeSpec& s) {
+  if (Dim != 3) p.fail("quantity", "self_contact needs a 3D (triangle) membrane");
+  s.radius = p.get<double>("radius");
+}
+
+template <int Dim>
+void sample_membrane_gap(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  const auto g = membrane_gap(at.membranes, static_cast<std::size_t>(p.membrane));
+  row.push_back(g.first);
+  row.push_back(static_cast<double>(g.second));
+}
+template <int Dim>
+void prepare_membrane_gap(const config::Node& p, const ProbeTargets<Dim>& tg, ProbeSpec&) {
+  if (tg.membranes.size() < 2) p.fail("quantity", "membrane_gap needs two or more membranes");
+}
+
+// A shape probe needs a closed membrane, oriented (2D counter-clockwise, 3D outward): checked
+// here, not at t = 0.
+template <int Dim>
+void prepare_shape(const config::Node& p, const ProbeTargets<Dim>& tg, ProbeSpec& s) {
+  const auto& setup = tg.membranes[static_cast<std::size_t>(s.membrane)];
+  const auto& m = setup.model().membrane();
+  try {
+    (void)mesh::equivalent_ellipsoid<Dim>(m.topology(), m.positions());
+  } catch (const Error& e) {
+    p.fail("quantity", fmt::format("shape of membrane '{}': {}", setup.name, e.what()));
+  }
+}
+
+// The quantities of membranes and of the fluid, in the schema's order.
+template <int Dim>
+const std::vector<Quantity<Dim>>& quantities() {
+  using Setup = MembraneSetup<Dim>;
+  using Sources = ProbeSources<Dim>;
+  static const std::vector<Quantity<Dim>> table{
+      {"position", Target::nodes, axes<Dim>(),
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         sample_nodes(at, p, row, [](const Setup& s, std::size_t i) {
+           return s.model().membrane().positions()[i];
+         });
+       }},
+      {"displacement", Target::nodes, axes<Dim>(),
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         sample_nodes(at, p, row, [](const Setup& s, std::size_t i) {
+           return s.model().membrane().positions()[i] - s.reference[i];
+         });
+       }},
+      {"velocity", Target::nodes, axes<Dim>(),
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         sample_nodes(at, p, row, [](const Setup& s, std::size_t i) {
+           return s.model().membrane().velocities()[i];
+         });
+       }},
+      {"kinetic_energy",
+       Target::membrane,
+       {},
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         row.push_back(setup_of(at, p).model().membrane().kinetic_energy());
+       }},
+      {"potential_energy",
+       Target::membrane,
+       {},
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         const auto& model = setup_of(at, p).model();
+         row.push_back(model.potential_energy(model.membrane().positions()));
+       }},
+      {"total_energy",
+       Target::membrane,
+       {},
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         row.push_back(setup_of(at, p).model().total_energy());
+       }},
+      {"hydro_force", Target::membrane, axes<Dim>(), sample_hydro_force<Dim>},
+      Quantity<Dim>{"force_coefficient", Target::membrane, axes<Dim>(), sample_hydro_force<Dim>}
+          .needing_fluid("a force coefficient")
+          .prepared_by(coefficient_scale<Dim>),
+      {"hydro_power", Target::membrane, {}, sample_hydro_power<Dim>},
+      {"hydro_work",
+       Target::membrane,
+       {},
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         const auto& work = at.coupling->marker_work();
+         row.push_back(work.empty() ? 0.0 : work[static_cast<std::size_t>(p.membrane)].work);
+       }},
+      Quantity<Dim>{"fluid_velocity", Target::fluid, axes<Dim>(),
+                    [](const Sources& at, const ProbeSpec& p, Row& row) {
+                      push(at.fluid->sample_velocity(point_of<Dim>(p)), row);
+                    }}
+          .needing_fluid("a fluid probe"),
+      Quantity<Dim>{"fluid_pressure",
+                    Target::fluid,
+                    {},
+                    [](const Sources& at, const ProbeSpec& p, Row& row) {
+                      row.push_back(at.fluid->sample_pressure(point_of<Dim>(p)) *
+                                    at.fluid->params().density);
+                    }}
+          .needing_fluid("a fluid probe"),
+      Quantity<Dim>{
+          "self_contact", Target::membrane, {"intersections", "min_gap"}, sample_self_contact<Dim>}
+          .prepared_by(prepare_self_contact<Dim>),
+      Quantity<Dim>{"slip", Target::membrane, {"rms", "max"}, sample_slip<Dim>}.needing_fluid(
+          "a slip probe"),
+      Quantity<Dim>{
+          "membrane_gap", Target::membrane, {"min_distance", "crossings"}, sample_membrane_gap<Dim>}
+          .labelled("gap")
+          .prepared_by(prepare_membrane_gap<Dim>),
+      Quantity<Dim>{"shape", Target::membrane, shape_columns<Dim>(), sample_shape<Dim>}.prepared_by(
+          prepare_shape<Dim>),
+  };
+  return table;
+}
+
+// The fluid's load on the probe's body over the last step (I.12), scaled (hydro_force: 1).
+template <int Dim>
+void sample_body_force(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  push(at.coupling->body_loads()[static_cast<std::size_t>(p.body)].force * p.scale, row);
+}
+
+// The quantities of rigid bodies, in the order their message lists them.
+template <int Dim>
+const std::vector<BodyQuantity<Dim>>& body_quantities() {
+  using Sources = ProbeSources<Dim>;
+  static const std::vector<BodyQuantity<Dim>> table{
+      {"hydro_force", axes<Dim>(), sample_body_force<Dim>},
+      {"force_coefficient", axes<Dim>(), sample_body_force<Dim>, coefficient_scale<Dim>},
+      {"hydro_moment",
+       Dim == 2 ? std::vector<std::string>{"z"} : axes<Dim>(), // a planar body's moment: about z
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         const auto& load = at.coupling->body_loads()[static_cast<std::size_t>(p.body)];
+         for (int d = (Dim == 2 ? 2 : 0); d < 3; ++d) row.push_back(load.moment[d]);
+       }},
+      {"position", axes<Dim>(),
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         push(at.bodies[static_cast<std::size_t>(p.body)].body.centre(at.time), row);
+       }},
+      {"velocity", axes<Dim>(),
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         push(at.bodies[static_cast<std::size_t>(p.body)].body.velocity(at.time), row);
+       }},
+  };
+  return table;
+}
+
+template <class Table>
+auto find_quantity(const Table& table, std::string_view name) -> decltype(&table.front()) {
+  for (const auto& q : table)
+    if (q.name == name) return &q;
+  return nullptr;
+}
+
+// Index of `name` in `names` (the case's `plural`), or a failure at `key` of `p` that lists
+// them (`none` when there are none).
+int index_of(const config::Node& p, const char* key, const char* what, const char* plural,
+             const std::string& name, const std::vector<std::string>& names,
+             const std::string& none) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    const std::string hint = did_you_mean(name, names);
+    p.fail(key, fmt::format("no {} named '{}'{}; {}: {}", what, name,
+                            hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint), plural,
+                            names.empty() ? none : join(names)));
+  }
+  return static_cast<int>(it - names.begin());
+}
+
+// A probe column prefix (probe.name) for probes.csv: no comma, quote or control character.
+void check_probe_name(const config::Node& p) {
+  const std::string name = p.get<std::string>("name");
+  if (std::any_of(name.begin(), name.end(),
+                  [](unsigned char ch) { return ch == ',' || ch == '"' || ch < 0x20; }))
+    p.fail("name", "a probe name heads a column of probes.csv: no comma, quote or line break");
+}
+
+} // namespace
+
+template <int Dim>
+ProbeSet<Dim>::ProbeSet(const std::vector<config::Node>& tables, const ProbeTargets<Dim>& tg) {
+  columns_.push_back("time");
+  std::vector<std::string> names;
+  for (const auto& s : tg.membranes) names.push_back(s.name);
+  for (const config::Node& p : tables) {
+    check_probe_name(p);
+    ProbeSpec s;
+    const std::string mname = p.get<std::string>("membrane");
+    if (!mname.empty())
+      s.membrane = index_of(p, "membrane", "membrane", "membranes", mname, names, "");
+    s.quantity = p.get<std::string>("quantity");
+    if (const std::string bname = p.get<std::string>("body"); !bname.empty()) {
+      if (!mname.empty()) p.fail("body", "a probe records one membrane or one body, not both");
+      std::vector<std::string> bodies;
+      for (const auto& b : tg.bodies) bodies.push_back(b.body.name());
+      s.body = index_of(p, "body", "rigid body", "bodies", bname, bodies, "none ([[body]])");
+      const BodyQuantity<Dim>* q = find_quantity(body_quantities<Dim>(), s.quantity);
+      if (q == nullptr) {
+        std::vector<std::string> known;
+        for (const auto& k : body_quantities<Dim>()) known.emplace_back(k.name);
+        p.fail("quantity",
+               fmt::format("a body probe records one of {}, not '{}'", join(known), s.quantity));
+      }
+      if (q->prepare) q->prepare(p, tg, s);
+      s.prefix = p.get<std::string>("name");
+      if (s.prefix.empty()) s.prefix = bname + "." + s.quantity;
+      add(std::move(s), q->columns, q->sample);
+      continue;
+    }
+    const Quantity<Dim>* q = find_quantity(quantities<Dim>(), s.quantity);
+    if (q == nullptr) {
+      if (find_quantity(body_quantities<Dim>(), s.quantity) != nullptr)
+        p.fail("quantity", fmt::format("{} is recorded for rigid bodies: name one with body = "
+                                       "\"...\"",
+                                       s.quantity));
+      p.fail("quantity", fmt::format("no probe quantity '{}'", s.quantity));
+    }
+    if (q->target != Target::fluid && tg.membranes.empty())
+      p.fail("quantity", "the case has no membrane to probe");
+    if (q->needs_fluid != nullptr && tg.grid == nullptr)
+      p.fail("quantity", fmt::format("{} needs a fluid (fluid.grid.cells)", q->needs_fluid));
+    if (q->target == Target::fluid) {
+      if (!p.has("point")) p.fail("quantity", "a fluid probe needs a point = [x, y(, z)]");
+      const auto pt = p.get<std::vector<double>>("point");
+      if (pt.size() != static_cast<std::size_t>(Dim))
+        p.fail("point", fmt::format("needs {} components in a {}D case", Dim, Dim));
+      std::copy(pt.begin(), pt.end(), s.point.begin());
+      const fluid::GridSpec<Dim>& g = *tg.grid;
+      if (const int d = fluid::outside_axis(g, point_of<Dim>(s)); d >= 0)
+        p.fail("point", fmt::format("outside the domain along {} ([{:g}, {:g}] m, not periodic)",
+                                    axis_name(d), g.origin[d], g.origin[d] + g.length()[d]));
+      s.prefix = p.get<std::string>("name");
+      if (s.prefix.empty()) s.prefix = fmt::format("{}({})", s.quantity, fmt::join(pt, ","));
+      add(std::move(s), q->columns, q->sample);
+      continue;
+    }
+    if (q->prepare) q->prepare(p, tg, s);
+    const std::string& membrane = names[static_cast<std::size_t>(s.membrane)];
+    std::string where;
+    if (q->target == Target::nodes) {
+      const auto& m = tg.membranes[static_cast<std::size_t>(s.membrane)].model().membrane();
+      const int node = p.get<int>("node");
+      const std::string patch = p.get<std::string>("patch");
+      if (node >= 0) {
+        if (node >= m.n_nodes())
+          p.fail("node", fmt::format("membrane '{}' has nodes 0..{}", membrane, m.n_nodes() - 1));
+        s.nodes = {node};
+        where = fmt::format("node{}", node);
+      } else if (!patch.empty()) {
+        try {
+          s.nodes = m.topology().patch(patch);
+        } catch (const Error& e) {
+          p.fail("patch", e.what());
+        }
+        where = patch;
+      } else {
+        p.fail("node", "a position/displacement/velocity probe needs a node (>= 0) or a patch");
+      }
+    }
+    s.prefix = p.get<std::string>("name");
+    if (s.prefix.empty())
+      s.prefix = fmt::format("{}.{}{}", membrane, q->label.empty() ? q->name : q->label,
+                             where.empty() ? "" : "." + where);
+    add(std::move(s), q->columns, q->sample);
+  }
+}
+
+template <int Dim>
+void ProbeSet<Dim>::add(ProbeSpec s, const std::vector<std::string>& suffixes,
+                        ProbeSampler<Dim> sampler) {
+  if (suffixes.empty())
+    columns_.push_back(s.prefix);
+  else
+    for (const auto& c : suffixes) columns_.push_back(s.prefix + "." + c);
+  specs_.push_back(std::move(s));
+  samplers_.push_back(sampler);
+}
+
+template <int Dim>
+std::vector<double> ProbeSet<Dim>::sample(const ProbeSources<Dim>& at) const {
+  std::vector<double> row{at.time};
+  for (std::size_t k = 0; k < specs_.size(); ++k) samplers_[k](at, specs_[k], row);
+  return row;
+}
+
+template class ProbeSet<2>;
+template class ProbeSet<3>;
+
+} // namespace velum::sim

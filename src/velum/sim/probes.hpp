@@ -1,0 +1,83 @@
+#pragma once
+/// \file ProbeSet<Dim>: the `[[probe]]` time series of a case, one row of probes.csv per sample.
+/// Each quantity is one entry of a table in probes.cpp: what it probes (nodes of a membrane, a
+/// whole membrane, the fluid at a point, or a rigid body), its columns, the checks of its
+/// `[[probe]]` table and its sampler.
+#include "velum/config/node.hpp"
+#include "velum/fluid/grid.hpp"
+#include "velum/fluid/navier_stokes.hpp"
+#include "velum/sim/body_setup.hpp"
+#include "velum/sim/membrane_setup.hpp"
+
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace velum::sim {
+
+template <int Dim>
+class FsiCoupling;
+
+/// One probe: a named quantity of one membrane (a node, or the mean over a patch), of one rigid
+/// body, or of the fluid at a point.
+struct ProbeSpec {
+  std::string prefix;            ///< column prefix
+  int membrane = 0;              ///< index into the simulation's membranes
+  int body = -1;                 ///< index into the simulation's rigid bodies (-1: none)
+  std::string quantity;          ///< position | displacement | velocity | *_energy | fluid_*
+  std::vector<int> nodes;        ///< nodes averaged (one node or a patch)
+  std::array<double, 3> point{}; ///< fluid probes (quantity fluid_*): the sampled point
+  double scale = 1.0;            ///< force_coefficient: 2 / (ρ_f U² L_ref)
+  double radius = 0.0;           ///< self_contact: rest separation of non-adjacent parts
+};
+
+/// What the probes are checked against when they are read.
+template <int Dim>
+struct ProbeTargets {
+  std::span<const MembraneSetup<Dim>> membranes;
+  std::span<const BodySetup<Dim>> bodies;
+  const fluid::GridSpec<Dim>* grid = nullptr; ///< the fluid grid (nullptr: the case has none)
+  double fluid_density = 0.0;                 ///< ρ_f (with a grid)
+};
+
+/// What the probes sample: the modules at `time`, after `step` steps.
+template <int Dim>
+struct ProbeSources {
+  double time = 0.0;
+  long step = 0;
+  std::span<const MembraneSetup<Dim>> membranes;
+  std::span<const BodySetup<Dim>> bodies;
+  const FsiCoupling<Dim>* coupling = nullptr;      ///< loads, contact forces, markers; never null
+  const fluid::NavierStokes<Dim>* fluid = nullptr; ///< (fluid probes)
+};
+
+/// Appends the columns of one probe to a row.
+template <int Dim>
+using ProbeSampler = void (*)(const ProbeSources<Dim>&, const ProbeSpec&, std::vector<double>&);
+
+template <int Dim>
+class ProbeSet {
+public:
+  ProbeSet() = default;
+  /// Reads every `[[probe]]` table of `tables` (validated) and checks it against `targets`;
+  /// throws velum::Error at the offending key (an unknown membrane or body, with a
+  /// did-you-mean; a node out of range; a quantity the case cannot give).
+  ProbeSet(const std::vector<config::Node>& tables, const ProbeTargets<Dim>& targets);
+
+  const std::vector<ProbeSpec>& specs() const { return specs_; }
+  /// Column names: "time", then each probe's ("<prefix>" or "<prefix>.<component>").
+  const std::vector<std::string>& columns() const { return columns_; }
+  /// One row of columns(): the time, then each probe's columns.
+  std::vector<double> sample(const ProbeSources<Dim>& at) const;
+
+private:
+  /// Adds probe `s` with the columns "<prefix>.<suffix>" (none: "<prefix>").
+  void add(ProbeSpec s, const std::vector<std::string>& suffixes, ProbeSampler<Dim> sampler);
+
+  std::vector<ProbeSpec> specs_;
+  std::vector<ProbeSampler<Dim>> samplers_; ///< one per spec
+  std::vector<std::string> columns_;
+};
+
+} // namespace velum::sim
