@@ -69,3 +69,10 @@ add_test(NAME run_under_gnu_timeout_stops_cleanly
                  ${CMAKE_CURRENT_BINARY_DIR}/timeout_clean 10 ${VELUM_SLOW_CHECKPOINT})
 set_tests_properties(run_repeated_sigterm_is_one_request run_under_gnu_timeout_stops_cleanly
                      PROPERTIES TIMEOUT 120)
+
+# Every validation/*/case.toml, and each run of validation/*/variants.toml with its --set
+# overrides, passes `velum check` (about 30 s).
+add_test(NAME validation_cases_check
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/validation_cases_check.sh $<TARGET_FILE:velum>
+                 ${PROJECT_SOURCE_DIR}/validation)
+set_tests_properties(validation_cases_check PROPERTIES TIMEOUT 300)
