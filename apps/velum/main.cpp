@@ -63,13 +63,16 @@ int main(int argc, char** argv) {
   mesh_cmd->add_option("-o,--out", mesh.out, "Output file (.vtu or .vtk)")->required();
 
   std::vector<std::string> val_names;
-  bool val_quick = false, val_list = false;
+  bool val_quick = false, val_list = false, val_check = false;
   std::filesystem::path val_dir = "docs";
   auto* val_cmd =
       app.add_subcommand("validate", "Run validation cases and write docs/validation.md");
   val_cmd->add_option("names", val_names, "Cases to run (default: all)");
   val_cmd->add_flag("--quick", val_quick, "Coarse, fast variants (as in CI)");
   val_cmd->add_flag("--list", val_list, "List the validation cases");
+  val_cmd->add_flag("--check", val_check,
+                    "Check each case's case.toml and every run of its validate.toml (as velum "
+                    "check does), without running them");
   val_cmd->add_option("--report-dir", val_dir,
                       "Folder for validation.md and plots (default: docs)");
 
@@ -97,6 +100,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return velum::sim::run_case(run);
     if (*check_cmd) return velum::sim::check_case(check_file, check_overrides);
     if (*mesh_cmd) return velum::sim::write_mesh(mesh);
+    if (*val_cmd && val_check) return velum::sim::check_validation_cases(val_names);
     if (*val_cmd) {
       std::vector<std::string> ran;
       const int rc = velum::sim::validate(val_names, val_quick, val_list, val_dir, &ran);

@@ -57,6 +57,11 @@ struct MeshOptions {
 /// `velum mesh`: writes a generated mesh.
 int write_mesh(const MeshOptions& opt);
 
+/// `velum validate --check`: checks (as `velum check` does) each case's case.toml and every run
+/// of its validate.toml, without running them; all cases when `names` is empty. Returns 1 when
+/// one failed.
+int check_validation_cases(const std::vector<std::string>& names);
+
 /// `velum validate`: runs validation cases (all when names is empty) and writes the report, and
 /// the rows of each case to REPORT_DIR/validation/<case>[-quick]-rows.csv; `cases_run` (optional)
 /// receives the names of the cases run. Returns the exit code: 1 when a checked row failed.

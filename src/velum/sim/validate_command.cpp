@@ -1,8 +1,10 @@
+#include "velum/config/load.hpp"
 #include "velum/core/atomic_file.hpp"
 #include "velum/core/error.hpp"
 #include "velum/core/strings.hpp"
 #include "velum/sim/commands.hpp"
 #include "velum/sim/validation.hpp"
+#include "velum/sim/validation_case_file.hpp"
 #include "velum/sim/validation_data.hpp"
 #include "velum/sim/validation_quick.hpp"
 
@@ -16,6 +18,39 @@
 namespace velum::sim {
 
 namespace fs = std::filesystem;
+
+int check_validation_cases(const std::vector<std::string>& names) {
+  const fs::path root = validation_dir();
+  std::vector<std::string> known;
+  for (const auto& c : validation_cases()) known.push_back(c.name);
+  int checked = 0, failed = 0;
+  auto check = [&](const fs::path& file, const std::vector<std::string>& set,
+                   const std::string& what) {
+    ++checked;
+    try {
+      (void)check_case(file, set);
+    } catch (const Error& e) {
+      ++failed;
+      fmt::print("FAIL {}: {}\n", what, e.what());
+    }
+  };
+  for (const auto& name : names.empty() ? known : names) {
+    const fs::path dir = root / name;
+    VELUM_CHECK(fs::is_directory(dir), "unknown validation case '{}': no folder {}", name,
+                dir.string());
+    check(dir / "case.toml", {}, name + "/case.toml");
+    if (!has_validation_case_file(dir)) continue;
+    const auto spec = config::load_file(validation_case_schema(), dir / "validate.toml", {});
+    for (const auto& r : spec.array("run")) {
+      std::vector<std::string> set = {kFixedPlans[0], kFixedPlans[1]};
+      for (const auto& o : r.get<std::vector<std::string>>("set")) set.push_back(o);
+      check(dir / r.get<std::string>("case"), set,
+            fmt::format("{}, run '{}'", name, r.get<std::string>("name")));
+    }
+  }
+  fmt::print("{} case files and runs checked, {} failed\n", checked, failed);
+  return failed == 0 ? 0 : 1;
+}
 
 int validate(const std::vector<std::string>& names, bool quick, bool list_only,
              const fs::path& report_dir, std::vector<std::string>* cases_run) {

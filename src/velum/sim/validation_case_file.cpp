@@ -28,6 +28,10 @@ const config::Section& validation_case_schema() {
     auto& run = v.table_array("run", "one run of case.toml");
     run.add_string("name").doc("the run's name, used by values and measurements");
     run.add_choice("variant", {"full", "quick", "both"}).doc("the variants that make this run");
+    run.add_string("case")
+        .default_value("case.toml")
+        .doc("the case file it runs, in the case's folder (a second file where --set cannot "
+             "make the run, e.g. a rigid body in place of a membrane)");
     run.add_string_array("set")
         .default_value(std::vector<std::string>{})
         .doc("overrides of case.toml, as `velum run --set` takes them");
@@ -151,7 +155,7 @@ std::vector<Measurement> measure_validation_case(const fs::path& dir, bool quick
     if (variant != "both" && (variant == "quick") != quick) continue;
     std::vector<std::string> overrides = {kFixedPlans[0], kFixedPlans[1]};
     for (const auto& s : r.get<std::vector<std::string>>("set")) overrides.push_back(s);
-    const auto c = config::load_file(case_schema(), dir / "case.toml", overrides);
+    const auto c = config::load_file(case_schema(), dir / r.get<std::string>("case"), overrides);
     const std::string name = r.get<std::string>("name");
     logger("sim")->info("validate {}: run '{}'", dir.filename().string(), name);
     if (c.get<std::int64_t>("dimension") == 2)
