@@ -23,6 +23,7 @@
 ///
 /// `step()` runs the four stages with no body force beyond FluidParams::body_force.
 #include "velum/fluid/adi_solver.hpp"
+#include "velum/fluid/boundary.hpp"
 #include "velum/fluid/field.hpp"
 #include "velum/fluid/grid.hpp"
 #include "velum/fluid/spectral_solver.hpp"
@@ -210,11 +211,6 @@ public:
   double poisson_self_test();
 
 private:
-  double laplacian(const Field<Dim>& f, std::ptrdiff_t idx) const;
-  void fill_velocity_ghosts(std::array<Field<Dim>, Dim>& f) const;
-  void fill_scalar_ghosts(Field<Dim>& f) const;
-  void update_boundary_values(double t_new, bool initial);
-  void correct_outflow_flux();
   void poisson_from_divergence(double scale); // phi_ := D u; Poisson buffer := L^{-1}(scale D u)
   std::ptrdiff_t cell_buffer_index(const Index& I) const;
   void compute_umax();
@@ -222,11 +218,6 @@ private:
   void update_div_stats();
   void div_stats_from(double max_div);
   [[noreturn]] void throw_nonfinite(int c) const;
-  std::size_t plane_index(int face, const Index& I) const; // position of I in a face plane
-  double& bval(int face, int c, const Index& I);
-  double bval(int face, int c, const Index& I) const;
-  bool dirichlet_tangential(int face) const;
-  std::string where(int c, const Index& I) const;
 
   GridSpec<Dim> grid_;
   FluidParams params_;
@@ -237,13 +228,10 @@ private:
   std::array<std::unique_ptr<HelmholtzSolver<Dim>>, Dim> visc_;
   std::array<AdiSolver<Dim>*, Dim> adi_{}; // visc_ as AdiSolver with viscous_solver = adi
   std::unique_ptr<SpectralSolver<Dim>> poisson_;
-  // Boundary data at the latest time level, per face and component, on the face plane
-  // (docs/method/fluid.md §4); plane index = sum over e != axis of (I_e + g) * plane_stride.
-  std::array<std::array<std::vector<double>, Dim>, 2 * Dim> bvals_;
-  // The boundary data of t^n during a step of the factorised solve (delta form, (F.29b)).
-  std::array<std::array<std::vector<double>, Dim>, 2 * Dim> bvals_old_;
+  // Boundary data at the latest time level and, with the factorised solve's delta form (F.29b),
+  // at t^n; ghost cells (docs/method/fluid.md §4).
+  BoundaryData<Dim> boundary_;
   bool delta_form() const; // this step's predictor writes the delta-form right-hand side
-  std::array<std::array<std::ptrdiff_t, Dim>, Dim> plane_stride_{};
   std::array<double, Dim> umax_{};
   double max_div_ = 0.0;
   double time_ = 0.0, dt_ = 0.0, dt_prev_ = 0.0;

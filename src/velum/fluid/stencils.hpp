@@ -1,0 +1,140 @@
+#pragma once
+/// \file The row kernels of the Navier-Stokes stages (navier_stokes.cpp): the predictor (F.5)-(F.8)
+/// and the fused projection (F.11)-(F.12) on one x-row, the point Laplacian (F.6), and where a
+/// point sits in a viscous solver's buffer. Inline, for the one translation unit whose loops
+/// call them per row or per point: the inner loops must stay visible to the compiler there to be
+/// vectorised.
+#include "velum/core/vec.hpp"
+#include "velum/fluid/field.hpp"
+#include "velum/fluid/helmholtz_solver.hpp"
+
+#include <array>
+#include <cstddef>
+
+namespace velum::fluid::detail {
+
+/// Values per x-y plane tile of the predictor's sweep (for_box_rows_tiled): 15 rows of 256
+/// cells (4096 / the 259-value row stride), so the tiles of the planes k-1..k+1 that the
+/// stencils (F.6) read stay in a core's L2 (docs/method/fluid.md §9, "Tiled predictor sweep": -8 to
+/// -13 % predictor time on 256 x 128 x 128; 2048 and 8192 gain less, and the projection's
+/// pass got 7 % slower tiled, so it is not).
+inline constexpr std::ptrdiff_t kPredictorTile = 4096;
+
+/// Position of point I of box ub (the unknowns of a component) in its solver's buffer.
+template <int Dim, class Index>
+std::ptrdiff_t solver_index(const HelmholtzSolver<Dim>& s, const Box<Dim>& ub, const Index& I) {
+  std::ptrdiff_t row = 0;
+  for (int d = Dim - 1; d >= 1; --d) row = row * (ub.hi[d] - ub.lo[d]) + (I[d] - ub.lo[d]);
+  return row * s.row_stride() + (I[0] - ub.lo[0]);
+}
+
+/// The discrete Laplacian (F.6) of the field a (linear strides s) at idx.
+template <int Dim>
+double laplacian(const double* a, const std::array<std::ptrdiff_t, Dim>& s, const Vec<Dim>& ih2,
+                 std::ptrdiff_t idx) {
+  double l = 0.0;
+  for (int d = 0; d < Dim; ++d) l += (a[idx - s[d]] - 2.0 * a[idx] + a[idx + s[d]]) * ih2[d];
+  return l;
+}
+
+/// The predictor kernel (F.5)-(F.8) for component C on one x-row, with the component a template
+/// parameter so the d-loops resolve at compile time and the inner loop vectorises (UT: store the
+/// predictor; a template parameter, as a run-time branch in the loop blocks vectorisation).
+template <int Dim, int C, bool UT, bool DELTA>
+void predict_row(const std::array<const double*, Dim>& u, const double* __restrict p,
+                 double* __restrict nl, double* __restrict rhs, double* __restrict ut,
+                 const std::array<std::ptrdiff_t, Dim>& s, const Vec<Dim>& ih, const Vec<Dim>& ih2,
+                 double b0, double b1, double nu, double dt, double f0, std::ptrdiff_t idx0,
+                 std::ptrdiff_t bi0, int len) {
+  const double* __restrict uc = u[C];
+  const std::ptrdiff_t sc = s[C];
+  // The averaging weights 1/2 (squared: 1/4) and 1/4 are folded into ih/4: scaling by a power
+  // of two is exact, so (F.6) gives the same digits as with the weights applied first (except
+  // where a product under- or overflows, |u| below ~1e-154 or above ~1e153).
+  Vec<Dim> q4;
+  for (int d = 0; d < Dim; ++d) q4[d] = 0.25 * ih[d];
+  for (int q = 0; q < len; ++q) {
+    const std::ptrdiff_t i = idx0 + q;
+    double n = 0.0, lu = 0.0;
+    for (int d = 0; d < Dim; ++d) { // unrolled: Dim and C are constants
+      const std::ptrdiff_t sd = s[d];
+      if (d == C) {
+        const double hi = uc[i] + uc[i + sd];
+        const double lo = uc[i - sd] + uc[i];
+        n += (hi * hi - lo * lo) * q4[d];
+      } else {
+        const double* __restrict ud = u[d];
+        const double hi = (uc[i] + uc[i + sd]) * (ud[i + sd - sc] + ud[i + sd]);
+        const double lo = (uc[i - sd] + uc[i]) * (ud[i - sc] + ud[i]);
+        n += (hi - lo) * q4[d];
+      }
+      lu += (uc[i - sd] - 2.0 * uc[i] + uc[i + sd]) * ih2[d];
+    }
+    const double gp = (p[i] - p[i - sc]) * ih[C];
+    const double ex = -(b0 * n + b1 * nl[i]) - gp + 0.5 * nu * lu + f0;
+    if constexpr (DELTA) {
+      // (F.29b): the factorised solve's right-hand side r - (1 - beta L_h) u^n, less the
+      // boundary terms solve_viscous() adds: dt ex + beta L u^n (beta = nu dt / 2).
+      const double r = dt * ex + 0.5 * dt * nu * lu;
+      rhs[bi0 + q] = r;
+      if constexpr (UT) ut[i] = uc[i] + r;
+    } else {
+      const double r = uc[i] + dt * ex;
+      rhs[bi0 + q] = r;
+      if constexpr (UT) ut[i] = r + 0.5 * dt * nu * lu;
+    }
+    nl[i] = n;
+  }
+}
+
+/// The neighbours of one cell row of phi (the Poisson solution, read from its buffer) that the
+/// projection's row kernel reads.
+template <int Dim>
+struct PhiRow {
+  const double* row = nullptr;               ///< phi on the row, i = 0..n0-1
+  std::array<const double*, Dim> lo{}, hi{}; ///< neighbouring rows along d >= 1
+  std::array<bool, Dim> correct{};           ///< u_d has unknowns on this row
+  double xlo = 0.0, xhi = 0.0;               ///< phi at i = -1 and i = n0
+};
+
+/// The projection (F.11)-(F.12) on one cell row of len cells: p += phi - cnu L phi (the
+/// pressure update in the form p += phi - (nu dt / 2) L phi) and u_d -= k_d (phi - phi_{-d}) for
+/// every component with unknowns on the row (px: x periodic, so u_x has an unknown at i = 0).
+template <int Dim>
+void project_row(const PhiRow<Dim>& r, double* __restrict p, const std::array<double*, Dim>& up,
+                 std::ptrdiff_t idx0, int len, const Vec<Dim>& ih2, const Vec<Dim>& k, double cnu,
+                 bool px) {
+  const double* __restrict row = r.row;
+  const auto& lo = r.lo;
+  const auto& hi = r.hi;
+  const double xlo = r.xlo, xhi = r.xhi;
+  auto lap_rest = [&](int q, double f) {
+    double l = 0.0;
+    for (int d = 1; d < Dim; ++d) l += (lo[d][q] - 2.0 * f + hi[d][q]) * ih2[d];
+    return l;
+  };
+  {
+    const double f = row[0];
+    const double fp = len > 1 ? row[1] : xhi;
+    p[0] += f - cnu * ((xlo - 2.0 * f + fp) * ih2[0] + lap_rest(0, f));
+  }
+  for (int q = 1; q < len - 1; ++q) {
+    const double f = row[q];
+    p[q] += f - cnu * ((row[q - 1] - 2.0 * f + row[q + 1]) * ih2[0] + lap_rest(q, f));
+  }
+  if (len > 1) {
+    const double f = row[len - 1];
+    p[len - 1] += f - cnu * ((row[len - 2] - 2.0 * f + xhi) * ih2[0] + lap_rest(len - 1, f));
+  }
+  double* __restrict ux = up[0] + idx0;
+  if (px) ux[0] -= k[0] * (row[0] - xlo);
+  for (int q = 1; q < len; ++q) ux[q] -= k[0] * (row[q] - row[q - 1]);
+  for (int d = 1; d < Dim; ++d) {
+    if (!r.correct[d]) continue;
+    double* __restrict ud = up[d] + idx0;
+    const double* __restrict l = lo[d];
+    for (int q = 0; q < len; ++q) ud[q] -= k[d] * (row[q] - l[q]);
+  }
+}
+
+} // namespace velum::fluid::detail
