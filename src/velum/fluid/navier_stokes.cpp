@@ -492,28 +492,27 @@ void NavierStokes<Dim>::project() {
   for (int c = 0; c < Dim; ++c) up[c] = u_[static_cast<std::size_t>(c)].data();
   const Vec<Dim> ih2 = inv_h2_;
   for_box_rows(layout_, points(-1), [&](std::ptrdiff_t idx0, const Index& I, int len) {
-    detail::PhiRow<Dim> r;
-    r.row = buf + cell_buffer_index(I);
+    const double* row = buf + cell_buffer_index(I);
+    std::array<const double*, Dim> lo{}, hi{}; // neighbouring rows along d >= 1
+    std::array<bool, Dim> correct{};           // u_d has unknowns on this row
     for (int d = 1; d < Dim; ++d) {
       const int n = grid_.cells[d];
       Index J = I;
       if (grid_.periodic(d)) {
-        r.correct[d] = true;
+        correct[d] = true;
         J[d] = (I[d] + n - 1) % n;
-        r.lo[d] = buf + cell_buffer_index(J);
+        lo[d] = buf + cell_buffer_index(J);
         J[d] = (I[d] + 1) % n;
-        r.hi[d] = buf + cell_buffer_index(J);
+        hi[d] = buf + cell_buffer_index(J);
       } else {
-        r.correct[d] = I[d] >= 1;
+        correct[d] = I[d] >= 1;
         J[d] = std::max(I[d] - 1, 0);
-        r.lo[d] = buf + cell_buffer_index(J);
+        lo[d] = buf + cell_buffer_index(J);
         J[d] = std::min(I[d] + 1, n - 1);
-        r.hi[d] = buf + cell_buffer_index(J);
+        hi[d] = buf + cell_buffer_index(J);
       }
     }
-    r.xlo = px ? r.row[n0 - 1] : r.row[0]; // phi at i = -1 and i = n0
-    r.xhi = px ? r.row[0] : r.row[n0 - 1];
-    detail::project_row<Dim>(r, pp + idx0, up, idx0, len, ih2, k, cnu, px);
+    detail::project_row<Dim>(row, lo, hi, correct, pp, up, idx0, len, n0, px, ih2, k, cnu);
   });
   boundary_.fill_velocity_ghosts(u_);
   boundary_.fill_scalar_ghosts(p_);

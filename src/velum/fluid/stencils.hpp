@@ -1,9 +1,10 @@
 #pragma once
 /// \file The row kernels of the Navier-Stokes stages (navier_stokes.cpp): the predictor (F.5)-(F.8)
 /// and the fused projection (F.11)-(F.12) on one x-row, the point Laplacian (F.6), and where a
-/// point sits in a viscous solver's buffer. Inline, for the one translation unit whose loops
-/// call them per row or per point: the inner loops must stay visible to the compiler there to be
-/// vectorised.
+/// point sits in a viscous solver's buffer. In a header, so the loops that call them per row or
+/// per point (navier_stokes.cpp, poisson_check.cpp) see their bodies and vectorise them. Internal
+/// linkage (the unnamed namespace): each kernel instance is called from one place, and GCC
+/// inlines a function called once only when no other unit can call it.
 #include "velum/core/vec.hpp"
 #include "velum/fluid/field.hpp"
 #include "velum/fluid/helmholtz_solver.hpp"
@@ -12,6 +13,7 @@
 #include <cstddef>
 
 namespace velum::fluid::detail {
+namespace {
 
 /// Values per x-y plane tile of the predictor's sweep (for_box_rows_tiled): 15 rows of 256
 /// cells (4096 / the 259-value row stride), so the tiles of the planes k-1..k+1 that the
@@ -87,27 +89,19 @@ void predict_row(const std::array<const double*, Dim>& u, const double* __restri
   }
 }
 
-/// The neighbours of one cell row of phi (the Poisson solution, read from its buffer) that the
-/// projection's row kernel reads.
+/// The projection (F.11)-(F.12) on one cell row of len cells (linear index idx0): p += phi -
+/// cnu L phi (the pressure update in the form p += phi - (nu dt / 2) L phi) and u_d -= k_d (phi -
+/// phi_{-d}) for every component with unknowns on the row (correct[d]; u_x always). phi_row: phi
+/// on the row, i = 0..n0-1 (px: x periodic); lo, hi: the neighbouring rows along d >= 1.
 template <int Dim>
-struct PhiRow {
-  const double* row = nullptr;               ///< phi on the row, i = 0..n0-1
-  std::array<const double*, Dim> lo{}, hi{}; ///< neighbouring rows along d >= 1
-  std::array<bool, Dim> correct{};           ///< u_d has unknowns on this row
-  double xlo = 0.0, xhi = 0.0;               ///< phi at i = -1 and i = n0
-};
-
-/// The projection (F.11)-(F.12) on one cell row of len cells: p += phi - cnu L phi (the
-/// pressure update in the form p += phi - (nu dt / 2) L phi) and u_d -= k_d (phi - phi_{-d}) for
-/// every component with unknowns on the row (px: x periodic, so u_x has an unknown at i = 0).
-template <int Dim>
-void project_row(const PhiRow<Dim>& r, double* __restrict p, const std::array<double*, Dim>& up,
-                 std::ptrdiff_t idx0, int len, const Vec<Dim>& ih2, const Vec<Dim>& k, double cnu,
-                 bool px) {
-  const double* __restrict row = r.row;
-  const auto& lo = r.lo;
-  const auto& hi = r.hi;
-  const double xlo = r.xlo, xhi = r.xhi;
+void project_row(const double* phi_row, const std::array<const double*, Dim>& lo,
+                 const std::array<const double*, Dim>& hi, const std::array<bool, Dim>& correct,
+                 double* pp, const std::array<double*, Dim>& up, std::ptrdiff_t idx0, int len,
+                 int n0, bool px, const Vec<Dim>& ih2, const Vec<Dim>& k, double cnu) {
+  const double* __restrict row = phi_row;
+  const double xlo = px ? row[n0 - 1] : row[0]; // phi at i = -1 and i = n0
+  const double xhi = px ? row[0] : row[n0 - 1];
+  double* __restrict p = pp + idx0;
   auto lap_rest = [&](int q, double f) {
     double l = 0.0;
     for (int d = 1; d < Dim; ++d) l += (lo[d][q] - 2.0 * f + hi[d][q]) * ih2[d];
@@ -130,11 +124,12 @@ void project_row(const PhiRow<Dim>& r, double* __restrict p, const std::array<do
   if (px) ux[0] -= k[0] * (row[0] - xlo);
   for (int q = 1; q < len; ++q) ux[q] -= k[0] * (row[q] - row[q - 1]);
   for (int d = 1; d < Dim; ++d) {
-    if (!r.correct[d]) continue;
+    if (!correct[d]) continue;
     double* __restrict ud = up[d] + idx0;
     const double* __restrict l = lo[d];
     for (int q = 0; q < len; ++q) ud[q] -= k[d] * (row[q] - l[q]);
   }
 }
 
+} // namespace
 } // namespace velum::fluid::detail
