@@ -3,8 +3,9 @@
 ///
 /// The config layer fills a ParamTable from a TOML table (and sets `context` to "file:line"
 /// of the table); each term turns it into its plain Params struct with `Params::from(table)`,
-/// which rejects unknown keys (with a did-you-mean) and out-of-range values. C++ users may skip
-/// the table and fill the Params struct directly.
+/// which reads the keys its Params::spec() declares (param_spec.hpp) and rejects unknown keys
+/// (with a did-you-mean) and out-of-range values. C++ users may skip the table and fill the
+/// Params struct directly: its initializers are the case file's defaults.
 #include <initializer_list>
 #include <map>
 #include <string>

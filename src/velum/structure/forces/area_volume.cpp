@@ -2,7 +2,7 @@
 
 #include "velum/core/error.hpp"
 #include "velum/structure/laws.hpp"
-#include "velum/structure/term_schema.hpp"
+#include "velum/structure/param_spec.hpp"
 
 namespace velum::structure {
 
@@ -74,16 +74,21 @@ void require_closed(const Membrane<Dim>& m, const char* style) {
 
 // ---------------------------------------------------------------- area/local
 
-const std::vector<std::string>& AreaLocalParams::keys() {
-  return style_keys("area/local");
+const ParamSpec<AreaLocalParams>& AreaLocalParams::spec() {
+  using P = AreaLocalParams;
+  static const ParamSpec<P> s("area/local", "Local area springs on every triangle (thesis 2.26)",
+                              [](ParamSpec<P>& d) {
+                                d.number("ka", &P::ka)
+                                    .required()
+                                    .greater_than(0)
+                                    .unit("N/m")
+                                    .doc("local area modulus")
+                                    .expect("an area modulus > 0 [N/m]");
+                              });
+  return s;
 }
 AreaLocalParams AreaLocalParams::from(const ParamTable& t) {
-  t.check_known("area/local", keys());
-  AreaLocalParams p;
-  p.ka = t.number("ka", 0.0);
-  VELUM_CHECK(p.ka > 0.0, "{}key 'ka' = {}: expected an area modulus > 0 [N/m]",
-              where(t, "area/local"), p.ka);
-  return p;
+  return spec().read(t);
 }
 AreaLocal::AreaLocal(const Membrane<3>& rest, const Params& p) : ka_(p.ka) {
   const auto& topo = rest.topology();
@@ -116,18 +121,26 @@ void AreaLocal::add_forces(std::span<const Vec3> x, std::span<Vec3> f) const {
 
 // ---------------------------------------------------------------- area/global
 
-const std::vector<std::string>& AreaGlobalParams::keys() {
-  return style_keys("area/global");
+const ParamSpec<AreaGlobalParams>& AreaGlobalParams::spec() {
+  using P = AreaGlobalParams;
+  static const ParamSpec<P> s("area/global", "Total area (2D: length) constraint energy",
+                              [](ParamSpec<P>& d) {
+                                d.number("kA", &P::kA)
+                                    .required()
+                                    .greater_than(0)
+                                    .unit("N/m")
+                                    .doc("global area modulus (2D: N)")
+                                    .expect("an area modulus > 0");
+                                d.number("A0", &P::A0)
+                                    .at_least(0)
+                                    .unit("m^2")
+                                    .doc("target area (2D: length); 0 = rest value")
+                                    .expect("a target area > 0 (0 = rest area)");
+                              });
+  return s;
 }
 AreaGlobalParams AreaGlobalParams::from(const ParamTable& t) {
-  t.check_known("area/global", keys());
-  AreaGlobalParams p;
-  p.kA = t.number("kA", 0.0);
-  p.A0 = t.number("A0", 0.0);
-  const auto w = where(t, "area/global");
-  VELUM_CHECK(p.kA > 0.0, "{}key 'kA' = {}: expected an area modulus > 0", w, p.kA);
-  VELUM_CHECK(p.A0 >= 0.0, "{}key 'A0' = {}: expected a target area > 0 (0 = rest area)", w, p.A0);
-  return p;
+  return spec().read(t);
 }
 template <int Dim>
 AreaGlobal<Dim>::AreaGlobal(const Membrane<Dim>& rest, const Params& p)
@@ -153,19 +166,27 @@ void AreaGlobal<Dim>::add_forces(std::span<const VecD> x, std::span<VecD> f) con
 
 // ---------------------------------------------------------------- volume/global
 
-const std::vector<std::string>& VolumeGlobalParams::keys() {
-  return style_keys("volume/global");
+const ParamSpec<VolumeGlobalParams>& VolumeGlobalParams::spec() {
+  using P = VolumeGlobalParams;
+  static const ParamSpec<P> s("volume/global",
+                              "Enclosed volume (2D: area) energy of a closed membrane",
+                              [](ParamSpec<P>& d) {
+                                d.number("kV", &P::kV)
+                                    .required()
+                                    .greater_than(0)
+                                    .unit("Pa")
+                                    .doc("volume modulus (2D: N/m)")
+                                    .expect("a volume modulus > 0");
+                                d.number("V0", &P::V0)
+                                    .at_least(0)
+                                    .unit("m^3")
+                                    .doc("target volume (2D: area); 0 = rest value")
+                                    .expect("a target volume > 0 (0 = rest volume)");
+                              });
+  return s;
 }
 VolumeGlobalParams VolumeGlobalParams::from(const ParamTable& t) {
-  t.check_known("volume/global", keys());
-  VolumeGlobalParams p;
-  p.kV = t.number("kV", 0.0);
-  p.V0 = t.number("V0", 0.0);
-  const auto w = where(t, "volume/global");
-  VELUM_CHECK(p.kV > 0.0, "{}key 'kV' = {}: expected a volume modulus > 0", w, p.kV);
-  VELUM_CHECK(p.V0 >= 0.0, "{}key 'V0' = {}: expected a target volume > 0 (0 = rest volume)", w,
-              p.V0);
-  return p;
+  return spec().read(t);
 }
 template <int Dim>
 VolumeGlobal<Dim>::VolumeGlobal(const Membrane<Dim>& rest, const Params& p)
@@ -196,17 +217,22 @@ void VolumeGlobal<Dim>::add_forces(std::span<const VecD> x, std::span<VecD> f) c
 
 // ---------------------------------------------------------------- load/pressure
 
-const std::vector<std::string>& PressureParams::keys() {
-  return style_keys("load/pressure");
+const ParamSpec<PressureParams>& PressureParams::spec() {
+  using P = PressureParams;
+  static const ParamSpec<P> s(
+      "load/pressure", "Uniform pressure difference on a closed membrane (energy −pV)",
+      [](ParamSpec<P>& d) {
+        d.number("p", &P::p).required().unit("Pa").doc("pressure difference, > 0 inflates");
+        d.number("b", &P::b)
+            .greater_than(0)
+            .unit("m")
+            .doc("span width (2D)")
+            .expect("a span width > 0 [m]");
+      });
+  return s;
 }
 PressureParams PressureParams::from(const ParamTable& t) {
-  t.check_known("load/pressure", keys());
-  PressureParams p;
-  p.p = t.number("p", 0.0);
-  p.b = t.number("b", 1.0);
-  VELUM_CHECK(p.b > 0.0, "{}key 'b' = {}: expected a span width > 0 [m]", where(t, "load/pressure"),
-              p.b);
-  return p;
+  return spec().read(t);
 }
 template <int Dim>
 Pressure<Dim>::Pressure(const Membrane<Dim>& rest, const Params& p)

@@ -14,6 +14,9 @@
 
 namespace velum::structure {
 
+template <class P>
+class ParamSpec;
+
 /// Total length (2D) or area (3D) of the cells at x; adds d(measure)/dx to *grad if given.
 template <int Dim>
 double total_measure(const mesh::Topology<Dim>& topo, std::span<const Vec<Dim>> x,
@@ -27,7 +30,8 @@ double enclosed_volume(const mesh::Topology<Dim>& topo, std::span<const Vec<Dim>
 /// Parameters of `area/local` (3D): E = sum_T ka/2 ((A-A0)/A0)^2 A0 (thesis 2.26).
 struct AreaLocalParams {
   double ka = 0.0; ///< local area modulus [N/m], > 0
-  static const std::vector<std::string>& keys();
+  /// The keys, declared once: the schema and from() derive from it (param_spec.hpp).
+  static const ParamSpec<AreaLocalParams>& spec();
   static AreaLocalParams from(const ParamTable& t);
 };
 
@@ -59,7 +63,8 @@ private:
 struct AreaGlobalParams {
   double kA = 0.0; ///< global area modulus [N/m] (2D: [N]), > 0
   double A0 = 0.0; ///< target total area [m^2] (2D: length [m]); 0 = the rest value, >= 0
-  static const std::vector<std::string>& keys();
+  /// The keys, declared once: the schema and from() derive from it (param_spec.hpp).
+  static const ParamSpec<AreaGlobalParams>& spec();
   static AreaGlobalParams from(const ParamTable& t);
 };
 
@@ -88,7 +93,8 @@ private:
 struct VolumeGlobalParams {
   double kV = 0.0; ///< volume modulus [Pa] (2D: [N/m]), > 0
   double V0 = 0.0; ///< target volume [m^3] (2D: area [m^2]); 0 = the rest value, >= 0
-  static const std::vector<std::string>& keys();
+  /// The keys, declared once: the schema and from() derive from it (param_spec.hpp).
+  static const ParamSpec<VolumeGlobalParams>& spec();
   static VolumeGlobalParams from(const ParamTable& t);
 };
 
@@ -120,7 +126,8 @@ private:
 struct PressureParams {
   double p = 0.0; ///< pressure difference [Pa]; any sign (> 0 inflates)
   double b = 1.0; ///< span width [m] (2D only), > 0
-  static const std::vector<std::string>& keys();
+  /// The keys, declared once: the schema and from() derive from it (param_spec.hpp).
+  static const ParamSpec<PressureParams>& spec();
   static PressureParams from(const ParamTable& t);
 };
 

@@ -3,66 +3,76 @@
 #include "velum/core/error.hpp"
 #include "velum/structure/forces/clamp.hpp"
 #include "velum/structure/laws.hpp"
-#include "velum/structure/term_schema.hpp"
+#include "velum/structure/param_spec.hpp"
 
 #include <cmath>
 
 namespace velum::structure {
 
 namespace {
-BendEnergy parse_energy(const ParamTable& t, const std::string& style) {
-  const std::string e = t.text("energy", "cosine");
-  if (e == "cosine") return BendEnergy::cosine;
-  if (e == "quadratic") return BendEnergy::quadratic;
-  throw Error(fmt::format("{}key 'energy' = '{}': expected 'cosine' (W^F = kb[1-cos]) or "
-                          "'quadratic' (W^L = kb/2 dtheta^2)",
-                          where(t, style), e));
+/// The bending energies of both styles, W^F (3.5) and W^L (3.6).
+std::vector<std::pair<std::string, BendEnergy>> energies() {
+  return {{"cosine", BendEnergy::cosine}, {"quadratic", BendEnergy::quadratic}};
 }
+constexpr const char* kEnergyExpect =
+    "'cosine' (W^F = kb[1-cos]) or 'quadratic' (W^L = kb/2 dtheta^2)";
 } // namespace
 
 // ---------------------------------------------------------------- bend/angle (2D)
-
-const std::vector<std::string>& BendAngleParams::keys() {
-  return style_keys("bend/angle");
-}
 
 double BendAngleParams::bending_stiffness() const {
   if (EI > 0.0) return EI;
   return E * b * h * h * h / 12.0;
 }
 
+const ParamSpec<BendAngleParams>& BendAngleParams::spec() {
+  using P = BendAngleParams;
+  static const ParamSpec<P> s(
+      "bend/angle", "2D bending springs on consecutive edge pairs (thesis 3.5, 3.6)",
+      [](ParamSpec<P>& d) {
+        d.choice("energy", &P::energy, energies())
+            .doc("W^F = kb[1-cos(θ-θ0)] or W^L = kb/2 (θ-θ0)²")
+            .expect(kEnergyExpect);
+        d.number("kb", &P::kb)
+            .at_least(0)
+            .unit("N m")
+            .doc("bending spring constant; 0 derives it from EI")
+            .expect("a bending constant > 0 [N m]");
+        d.number("EI", &P::EI)
+            .at_least(0)
+            .unit("N m^2")
+            .doc("bending stiffness (or give E and h)")
+            .expect("a bending stiffness > 0 [N m^2]");
+        d.number("E", &P::E)
+            .at_least(0)
+            .unit("Pa")
+            .doc("Young's modulus, with h and b: EI = E b h³/12")
+            .expect("a Young's modulus > 0 [Pa] (or give 'kb' or 'EI')")
+            .positive_unless({"kb", "EI"});
+        d.number("h", &P::h)
+            .at_least(0)
+            .unit("m")
+            .doc("thickness")
+            .expect("a thickness > 0 [m]")
+            .positive_unless({"kb", "EI"});
+        d.number("b", &P::b)
+            .greater_than(0)
+            .unit("m")
+            .doc("span width")
+            .expect("a span width > 0 [m]");
+        d.choice("kb_from", &P::kb_from,
+                 {{"segment", AngleStiffness::segment}, {"cantilever", AngleStiffness::cantilever}})
+            .doc("kb from EI: EI/Δs (the discrete curvature energy), or thesis eq. 4.1, the "
+                 "calibration of a tip-loaded chain with two pinned nodes (pin_two_rows)")
+            .expect("'segment' (EI/ds) or 'cantilever' (thesis eq. 4.1)");
+        d.flag("straight", &P::straight).doc("rest angle 0 instead of the rest shape's angle");
+      });
+  return s;
+}
+
 BendAngleParams BendAngleParams::from(const ParamTable& t) {
-  const std::string s = "bend/angle";
-  t.check_known(s, keys());
-  const std::string w = where(t, s);
-  BendAngleParams p;
-  p.energy = parse_energy(t, s);
-  p.kb = t.number("kb", 0.0);
-  p.EI = t.number("EI", 0.0);
-  p.E = t.number("E", 0.0);
-  p.h = t.number("h", 0.0);
-  p.b = t.number("b", 1.0);
-  p.straight = t.number("straight", 0.0) != 0.0;
-  const std::string from = t.text("kb_from", "segment");
-  if (from == "cantilever")
-    p.kb_from = AngleStiffness::cantilever;
-  else if (from == "segment")
-    p.kb_from = AngleStiffness::segment;
-  else
-    throw Error(fmt::format("{}key 'kb_from' = '{}': expected 'segment' (EI/ds) or "
-                            "'cantilever' (thesis eq. 4.1)",
-                            w, from));
-  VELUM_CHECK(p.kb >= 0.0, "{}key 'kb' = {}: expected a bending constant > 0 [N m]", w, p.kb);
-  VELUM_CHECK(p.EI >= 0.0, "{}key 'EI' = {}: expected a bending stiffness > 0 [N m^2]", w, p.EI);
-  VELUM_CHECK(p.b > 0.0, "{}key 'b' = {}: expected a span width > 0 [m]", w, p.b);
-  if (p.kb > 0.0) {
-    p.kb_from = AngleStiffness::given;
-  } else if (p.EI == 0.0) {
-    VELUM_CHECK(p.E > 0.0,
-                "{}key 'E' = {}: expected a Young's modulus > 0 [Pa] (or give 'kb' or 'EI')", w,
-                p.E);
-    VELUM_CHECK(p.h > 0.0, "{}key 'h' = {}: expected a thickness > 0 [m]", w, p.h);
-  }
+  BendAngleParams p = spec().read(t);
+  if (p.kb > 0.0) p.kb_from = AngleStiffness::given;
   return p;
 }
 
@@ -139,38 +149,45 @@ void BendAngle::add_forces(std::span<const Vec2> x, std::span<Vec2> f) const {
 
 // ---------------------------------------------------------------- bend/dihedral (3D)
 
-const std::vector<std::string>& BendDihedralParams::keys() {
-  return style_keys("bend/dihedral");
+const ParamSpec<BendDihedralParams>& BendDihedralParams::spec() {
+  using P = BendDihedralParams;
+  static const ParamSpec<P> s(
+      "bend/dihedral", "3D bending springs on interior edges (dihedral angle)",
+      [](ParamSpec<P>& d) {
+        d.choice("energy", &P::energy, energies())
+            .doc("W^F or W^L on the dihedral angle")
+            .expect(kEnergyExpect);
+        d.number("kb", &P::kb)
+            .at_least(0)
+            .unit("N m")
+            .doc("bending spring constant; 0 derives it from B")
+            .expect("a bending constant > 0 [N m]");
+        d.number("B", &P::B)
+            .at_least(0)
+            .unit("N m")
+            .doc("bending modulus (plate: D = E h³/(12(1-ν²)))")
+            .expect("a bending modulus > 0 [N m]")
+            .positive_unless({"kb"}, "a bending modulus > 0 [N m] (or give 'kb')");
+        d.choice("kb_from", &P::kb_from,
+                 {{"fedosov", DihedralStiffness::fedosov},
+                  {"sphere", DihedralStiffness::sphere},
+                  {"plate", DihedralStiffness::plate}})
+            .doc("kb from B (docs/method/structure.md)")
+            .expect("'plate', 'sphere' or 'fedosov'");
+        d.number("plate_factor", &P::plate_factor)
+            .greater_than(0)
+            .doc("c in kb = c B |e|²/(A1+A2); cylinder with clamped sides: 1 (equilateral, "
+                 "2-triangle), 3/4 (4-triangle); square cantilever plate: 1.153 (2-triangle), "
+                 "0.826 (4-triangle) (docs/method/structure.md (S.15a-c))")
+            .expect("> 0");
+        d.flag("flat", &P::flat).doc("rest angle 0 instead of the rest shape's angle");
+      });
+  return s;
 }
 
 BendDihedralParams BendDihedralParams::from(const ParamTable& t) {
-  const std::string s = "bend/dihedral";
-  t.check_known(s, keys());
-  const std::string w = where(t, s);
-  BendDihedralParams p;
-  p.energy = parse_energy(t, s);
-  p.kb = t.number("kb", 0.0);
-  p.B = t.number("B", 0.0);
-  p.plate_factor = t.number("plate_factor", 1.0);
-  p.flat = t.number("flat", 0.0) != 0.0;
-  const std::string from = t.text("kb_from", "plate");
-  if (from == "plate")
-    p.kb_from = DihedralStiffness::plate;
-  else if (from == "sphere")
-    p.kb_from = DihedralStiffness::sphere;
-  else if (from == "fedosov")
-    p.kb_from = DihedralStiffness::fedosov;
-  else
-    throw Error(
-        fmt::format("{}key 'kb_from' = '{}': expected 'plate', 'sphere' or 'fedosov'", w, from));
-  VELUM_CHECK(p.kb >= 0.0, "{}key 'kb' = {}: expected a bending constant > 0 [N m]", w, p.kb);
-  VELUM_CHECK(p.B >= 0.0, "{}key 'B' = {}: expected a bending modulus > 0 [N m]", w, p.B);
-  VELUM_CHECK(p.plate_factor > 0.0, "{}key 'plate_factor' = {}: expected > 0", w, p.plate_factor);
-  if (p.kb > 0.0)
-    p.kb_from = DihedralStiffness::given;
-  else
-    VELUM_CHECK(p.B > 0.0, "{}key 'B' = {}: expected a bending modulus > 0 [N m] (or give 'kb')", w,
-                p.B);
+  BendDihedralParams p = spec().read(t);
+  if (p.kb > 0.0) p.kb_from = DihedralStiffness::given;
   return p;
 }
 

@@ -12,6 +12,9 @@
 
 namespace velum::structure {
 
+template <class P>
+class ParamSpec;
+
 /// How k_b is obtained for `bend/angle` when `kb` is not given.
 enum class AngleStiffness {
   given,      ///< kb [N m] as given
@@ -32,7 +35,8 @@ struct BendAngleParams {
   double b = 1.0;                         ///< span width [m], > 0
   AngleStiffness kb_from = AngleStiffness::segment; ///< "segment" | "cantilever" (with EI)
   bool straight = false; ///< rest angle 0 (straight) instead of the rest shape's angle
-  static const std::vector<std::string>& keys();
+  /// The keys, declared once: the schema and from() derive from it (param_spec.hpp).
+  static const ParamSpec<BendAngleParams>& spec();
   static BendAngleParams from(const ParamTable& t);
   /// EI [N m^2] from EI or E, h, b (0 when kb is given).
   double bending_stiffness() const;
@@ -91,7 +95,8 @@ struct BendDihedralParams {
   DihedralStiffness kb_from = DihedralStiffness::plate; ///< "fedosov" | "sphere" | "plate"
   double plate_factor = 1.0; ///< c in (S.15), > 0 (values: DihedralStiffness::plate)
   bool flat = false;         ///< rest angle 0 (flat) instead of the rest shape's angle
-  static const std::vector<std::string>& keys();
+  /// The keys, declared once: the schema and from() derive from it (param_spec.hpp).
+  static const ParamSpec<BendDihedralParams>& spec();
   static BendDihedralParams from(const ParamTable& t);
 };
 

@@ -2,7 +2,7 @@
 
 #include "velum/core/error.hpp"
 #include "velum/structure/parallel.hpp"
-#include "velum/structure/term_schema.hpp"
+#include "velum/structure/param_spec.hpp"
 
 namespace velum::structure {
 
@@ -20,14 +20,20 @@ Vec<Dim> to_vec(const std::vector<double>& v, const char* style, const char* key
 
 // ---------------------------------------------------------------- load/gravity
 
-const std::vector<std::string>& GravityParams::keys() {
-  return style_keys("load/gravity");
+const ParamSpec<GravityParams>& GravityParams::spec() {
+  using P = GravityParams;
+  static const ParamSpec<P> s("load/gravity", "Gravity on every node (force m_i g)",
+                              [](ParamSpec<P>& d) {
+                                d.list("g", &P::g)
+                                    .length(2, 3)
+                                    .unit("m/s^2")
+                                    .doc("gravitational acceleration, one component per dimension")
+                                    .expect("the gravitational acceleration [m/s^2]");
+                              });
+  return s;
 }
 GravityParams GravityParams::from(const ParamTable& t) {
-  t.check_known("load/gravity", keys());
-  VELUM_CHECK(t.has("g"), "{}key 'g' is required: the gravitational acceleration [m/s^2]",
-              where(t, "load/gravity"));
-  return GravityParams{t.list("g", {})};
+  return spec().read(t);
 }
 template <int Dim>
 Gravity<Dim>::Gravity(const Membrane<Dim>& rest, const Params& p)
@@ -49,19 +55,28 @@ void Gravity<Dim>::add_forces(std::span<const VecD>, std::span<VecD> f) const {
 
 // ---------------------------------------------------------------- load/point
 
-const std::vector<std::string>& PointLoadParams::keys() {
-  return style_keys("load/point");
+const ParamSpec<PointLoadParams>& PointLoadParams::spec() {
+  using P = PointLoadParams;
+  static const ParamSpec<P> s(
+      "load/point", "A constant point load on a node or spread over a patch", [](ParamSpec<P>& d) {
+        d.list("force", &P::force)
+            .length(2, 3)
+            .unit("N")
+            .doc("force (total over a patch)")
+            .expect("the force vector [N]");
+        d.integer("node", &P::node)
+            .at_least(-1)
+            .doc("node index, or -1 to use patch")
+            .expect("a node index >= 0, or -1 to use 'patch'");
+        d.text("patch", &P::patch).doc("patch name (when node = -1)");
+      });
+  return s;
 }
 PointLoadParams PointLoadParams::from(const ParamTable& t) {
-  t.check_known("load/point", keys());
-  const auto w = where(t, "load/point");
-  VELUM_CHECK(t.has("force"), "{}key 'force' is required: the force vector [N]", w);
-  PointLoadParams p;
-  p.force = t.list("force", {});
-  p.node = t.integer("node", -1);
-  p.patch = t.text("patch", "");
+  PointLoadParams p = spec().read(t);
   VELUM_CHECK((p.node >= 0) != !p.patch.empty(),
-              "{}give exactly one of 'node' (a node index >= 0) or 'patch' (a patch name)", w);
+              "{}give exactly one of 'node' (a node index >= 0) or 'patch' (a patch name)",
+              where(t, spec().style()));
   return p;
 }
 template <int Dim>
@@ -97,16 +112,21 @@ void PointLoad<Dim>::add_forces(std::span<const VecD>, std::span<VecD> f) const 
 
 // ---------------------------------------------------------------- damping/viscous
 
-const std::vector<std::string>& ViscousDampingParams::keys() {
-  return style_keys("damping/viscous");
+const ParamSpec<ViscousDampingParams>& ViscousDampingParams::spec() {
+  using P = ViscousDampingParams;
+  static const ParamSpec<P> s("damping/viscous", "Viscous damping −γ v on every node (thesis 2.32)",
+                              [](ParamSpec<P>& d) {
+                                d.number("gamma", &P::gamma)
+                                    .required()
+                                    .greater_than(0)
+                                    .unit("N s/m")
+                                    .doc("damping factor per node")
+                                    .expect("a damping factor > 0 [N s/m]");
+                              });
+  return s;
 }
 ViscousDampingParams ViscousDampingParams::from(const ParamTable& t) {
-  t.check_known("damping/viscous", keys());
-  ViscousDampingParams p;
-  p.gamma = t.number("gamma", 0.0);
-  VELUM_CHECK(p.gamma > 0.0, "{}key 'gamma' = {}: expected a damping factor > 0 [N s/m]",
-              where(t, "damping/viscous"), p.gamma);
-  return p;
+  return spec().read(t);
 }
 template <int Dim>
 ViscousDamping<Dim>::ViscousDamping(const Membrane<Dim>& rest, const Params& p)

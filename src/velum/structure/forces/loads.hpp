@@ -8,11 +8,15 @@
 
 namespace velum::structure {
 
+template <class P>
+class ParamSpec;
+
 /// Parameters of `load/gravity`: F_i = m_i g, E = -sum m_i g . x_i. The masses are those of the
 /// membrane when the term is built (set them first).
 struct GravityParams {
   std::vector<double> g; ///< gravitational acceleration [m/s^2], Dim components (required)
-  static const std::vector<std::string>& keys();
+  /// The keys, declared once: the schema and from() derive from it (param_spec.hpp).
+  static const ParamSpec<GravityParams>& spec();
   static GravityParams from(const ParamTable& t);
 };
 
@@ -42,7 +46,8 @@ struct PointLoadParams {
   std::vector<double> force; ///< force [N], Dim components (required); total over a patch
   int node = -1;             ///< node index, or -1 to use `patch`
   std::string patch;         ///< patch name (when node = -1)
-  static const std::vector<std::string>& keys();
+  /// The keys, declared once: the schema and from() derive from it (param_spec.hpp).
+  static const ParamSpec<PointLoadParams>& spec();
   static PointLoadParams from(const ParamTable& t);
 };
 
@@ -72,7 +77,8 @@ private:
 /// Parameters of `damping/viscous`: F_i = -gamma v_i (thesis eq. 2.32); non-conservative.
 struct ViscousDampingParams {
   double gamma = 0.0; ///< damping factor per node [N s/m], > 0
-  static const std::vector<std::string>& keys();
+  /// The keys, declared once: the schema and from() derive from it (param_spec.hpp).
+  static const ParamSpec<ViscousDampingParams>& spec();
   static ViscousDampingParams from(const ParamTable& t);
 };
 

@@ -2,33 +2,50 @@
 
 #include "velum/core/error.hpp"
 #include "velum/structure/laws.hpp"
-#include "velum/structure/term_schema.hpp"
+#include "velum/structure/param_spec.hpp"
 
 namespace velum::structure {
 
-const std::vector<std::string>& SpringLinearParams::keys() {
-  return style_keys("spring/linear");
+const ParamSpec<SpringLinearParams>& SpringLinearParams::spec() {
+  using P = SpringLinearParams;
+  static const ParamSpec<P> s(
+      "spring/linear", "Linear springs on every edge (S: thesis 3.3, 3.4, 2.34, 2.35)",
+      [](ParamSpec<P>& d) {
+        d.number("k", &P::k)
+            .at_least(0)
+            .unit("N/m")
+            .doc("spring constant of every edge; 0 derives it from E and h")
+            .expect("a spring constant > 0 [N/m]");
+        d.number("E", &P::E)
+            .at_least(0)
+            .unit("Pa")
+            .doc("Young's modulus (when k = 0)")
+            .expect("a Young's modulus > 0 [Pa] (or give 'k')")
+            .positive_unless({"k"});
+        d.number("h", &P::h)
+            .at_least(0)
+            .unit("m")
+            .doc("thickness (when k = 0)")
+            .expect("a thickness > 0 [m]")
+            .positive_unless({"k"});
+        d.number("b", &P::b)
+            .greater_than(0)
+            .unit("m")
+            .doc("span width (2D)")
+            .expect("a span width > 0 [m]");
+        d.number("nu", &P::nu)
+            .at_least(0)
+            .less_than(0.5)
+            .doc("Van Gelder's Poisson ratio (3D): 0 selects eq. 2.35, else eq. 2.34; on an "
+                 "equilateral lattice the network's Poisson ratio stays 1/3 and this only "
+                 "rescales Young's modulus (docs/method/structure.md (S.3))")
+            .expect("a Poisson ratio in [0, 0.5)");
+      });
+  return s;
 }
 
 SpringLinearParams SpringLinearParams::from(const ParamTable& t) {
-  t.check_known("spring/linear", keys());
-  SpringLinearParams p;
-  p.k = t.number("k", p.k);
-  p.E = t.number("E", p.E);
-  p.h = t.number("h", p.h);
-  p.b = t.number("b", p.b);
-  p.nu = t.number("nu", p.nu);
-  const std::string w = where(t, "spring/linear");
-  VELUM_CHECK(p.k >= 0.0, "{}key 'k' = {}: expected a spring constant > 0 [N/m]", w, p.k);
-  if (p.k == 0.0) {
-    VELUM_CHECK(p.E > 0.0, "{}key 'E' = {}: expected a Young's modulus > 0 [Pa] (or give 'k')", w,
-                p.E);
-    VELUM_CHECK(p.h > 0.0, "{}key 'h' = {}: expected a thickness > 0 [m]", w, p.h);
-  }
-  VELUM_CHECK(p.b > 0.0, "{}key 'b' = {}: expected a span width > 0 [m]", w, p.b);
-  VELUM_CHECK(p.nu >= 0.0 && p.nu < 0.5, "{}key 'nu' = {}: expected a Poisson ratio in [0, 0.5)", w,
-              p.nu);
-  return p;
+  return spec().read(t);
 }
 
 template <int Dim>

@@ -12,6 +12,9 @@
 
 namespace velum::structure {
 
+template <class P>
+class ParamSpec;
+
 /// Parameters of `spring/linear`. Either `k` > 0, or `E` and `h` > 0:
 ///  2D: k_e = E h b / L0 (thesis 3.4, per span width b);
 ///  3D: k_e = E h sum_i A_i / L0^2 over the triangles next to the edge (Van Gelder, thesis 2.35),
@@ -25,7 +28,8 @@ struct SpringLinearParams {
   /// Van Gelder's Poisson ratio (3D only) in [0, 0.5); 0 selects eq. 2.35, else eq. 2.34. On
   /// an equilateral lattice the network's Poisson ratio stays 1/3 whatever nu (structure.md (S.3)).
   double nu = 0.0;
-  static const std::vector<std::string>& keys();
+  /// The keys, declared once: the schema and from() derive from it (param_spec.hpp).
+  static const ParamSpec<SpringLinearParams>& spec();
   static SpringLinearParams from(const ParamTable& t);
 };
 
