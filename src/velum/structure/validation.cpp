@@ -32,11 +32,6 @@ std::vector<Vec2> line_positions(int n, double L) {
   return x;
 }
 
-ValidationRow row(std::string c, std::string q, double ref, std::string src, double val, double tol,
-                  std::string note = {}) {
-  return make_row(std::move(c), std::move(q), ref, std::move(src), val, tol, true, std::move(note));
-}
-
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 // Thesis table 4.1
@@ -99,8 +94,7 @@ void run_tip_load(TipLoadRun& run) {
   run.tip_y = model.membrane().positions().back()[1];
 }
 
-std::vector<ValidationRow> validate_cantilever_tip_load(bool quick) {
-  const std::string cname = "cantilever-tip-load";
+std::vector<Measurement> validate_cantilever_tip_load(bool quick) {
   const std::vector<int> ns =
       quick ? std::vector<int>{8, 32} : std::vector<int>{4, 8, 16, 32, 64, 128};
   const std::vector<double> loads =
@@ -109,10 +103,10 @@ std::vector<ValidationRow> validate_cantilever_tip_load(bool quick) {
       quick ? std::vector<BendEnergy>{BendEnergy::cosine}
             : std::vector<BendEnergy>{BendEnergy::cosine, BendEnergy::quadratic};
   const double EI = tl_EI(), EA = tl_E * tl_h * tl_b;
-  const std::string src = "extensible elastica (EA = E h b), computed (S.21)";
-  std::vector<ValidationRow> rows;
-  // Returns the relative error of tip y.
-  auto add_case = [&](int n, double P, BendEnergy en, bool large, bool thesis) {
+  std::vector<Measurement> out;
+  // Returns the relative error of tip y against the extensible elastica (S.21), the reference of
+  // reference.csv, for the observed order.
+  auto add_case = [&](int n, double P, BendEnergy en, bool thesis) {
     TipLoadRun r;
     r.n_nodes = n;
     r.P = P;
@@ -122,7 +116,6 @@ std::vector<ValidationRow> validate_cantilever_tip_load(bool quick) {
     const auto ext = elastica_shooting(P, tl_L, EI, EA);
     const auto inext = elastica_elliptic(P, tl_L, EI);
     const double alpha = P * tl_L * tl_L / EI;
-    const double tol = (large ? n >= 64 : n >= 32) ? 0.01 : inf;
     const std::string tag = fmt::format("n={}, P={:g} N (alpha={:.3g}), {}{}", n, P, alpha,
                                         en == BendEnergy::cosine ? "W^F" : "W^L",
                                         thesis ? ", thesis clamp (pin_two_rows, k_b eq. 4.1)" : "");
@@ -130,38 +123,36 @@ std::vector<ValidationRow> validate_cantilever_tip_load(bool quick) {
         fmt::format("RK4 dt={:.3g} s, t={:.3g} s{}; vs inextensible elastica: x {:.2e}, y {:.2e}",
                     r.dt, r.t_reached, r.converged ? "" : " NOT CONVERGED",
                     std::abs(r.tip_x - inext.x) / inext.x, std::abs(r.tip_y - inext.y) / -inext.y);
-    rows.push_back(row(cname, "tip x, " + tag, ext.x, src, r.tip_x, tol, note));
-    rows.push_back(row(cname, "tip y, " + tag, ext.y, src, r.tip_y, tol, note));
-    if (!r.converged) rows.back().pass = rows[rows.size() - 2].pass = false;
-    return rows.back().error;
+    out.push_back(measured("tip x, " + tag, r.tip_x, note));
+    out.push_back(measured("tip y, " + tag, r.tip_y, note));
+    out.back().usable = out[out.size() - 2].usable = r.converged;
+    return std::abs(r.tip_y - ext.y) / std::abs(ext.y);
   };
   // The user-level discretisation: clamp (S.28), k_b = EI/ds (S.8b).
   for (auto en : energies)
     for (int n : ns)
-      for (double P : loads) add_case(n, P, en, false, false);
+      for (double P : loads) add_case(n, P, en, false);
   // Large deflection: alpha = P L^2 / EI up to 5 with n >= 64.
   const std::vector<double> alphas =
       quick ? std::vector<double>{5.0} : std::vector<double>{1.0, 2.0, 5.0};
   const std::vector<int> nl = quick ? std::vector<int>{64} : std::vector<int>{64, 128};
   for (auto en : energies)
     for (int n : nl)
-      for (double a : alphas) add_case(n, a * EI / (tl_L * tl_L), en, true, false);
+      for (double a : alphas) add_case(n, a * EI / (tl_L * tl_L), en, false);
   // The thesis's discretisation (table 4.1): two pinned nodes with k_b of eq. 4.1.
   const std::vector<int> nt = quick ? std::vector<int>{32} : std::vector<int>{8, 32, 128};
-  for (int n : nt) add_case(n, 3.92, BendEnergy::cosine, false, true);
+  for (int n : nt) add_case(n, 3.92, BendEnergy::cosine, true);
   // Observed order of the tip-y error at alpha = 1 (W^F) from three grids.
   const std::vector<int> no = quick ? std::vector<int>{16, 32} : std::vector<int>{32, 64, 128};
   std::vector<double> e;
-  const std::size_t keep = rows.size();
-  for (int n : no) e.push_back(add_case(n, EI / (tl_L * tl_L), BendEnergy::cosine, true, false));
-  rows.resize(keep); // only the order row below
+  const std::size_t keep = out.size();
+  for (int n : no) e.push_back(add_case(n, EI / (tl_L * tl_L), BendEnergy::cosine, false));
+  out.resize(keep); // only the order below
   const double p = std::log2(e[e.size() - 2] / e.back());
-  rows.push_back(make_row(cname,
-                          fmt::format("observed order of the tip-y error, alpha=1, W^F, n={}->{}",
-                                      no[no.size() - 2], no.back()),
-                          2.0, "second order (S.28)", p, 0.2, false,
-                          fmt::format("errors {:.3e} -> {:.3e}", e[e.size() - 2], e.back())));
-  return rows;
+  out.push_back(measured(fmt::format("observed order of the tip-y error, alpha=1, W^F, n={}->{}",
+                                     no[no.size() - 2], no.back()),
+                         p, fmt::format("errors {:.3e} -> {:.3e}", e[e.size() - 2], e.back())));
+  return out;
 }
 
 namespace {
@@ -227,8 +218,7 @@ Oscillation analyse(const std::vector<double>& t, const std::vector<double>& u) 
 }
 } // namespace
 
-std::vector<ValidationRow> validate_cantilever_gravity_csm3(bool quick) {
-  const std::string cname = "cantilever-gravity-csm3";
+std::vector<Measurement> validate_cantilever_gravity_csm3(bool quick) {
   // Turek & Hron (2006) CSM3: rho_s = 1000 kg/m^3, nu_s = 0.4, mu_s = 0.5e6 Pa -> E = 1.4e6 Pa,
   // g = 2 m/s^2; beam l = 0.35 m, h = 0.02 m. A 2D (plane strain) solid bends as a beam with
   // E' = E/(1 - nu^2).
@@ -256,18 +246,16 @@ std::vector<ValidationRow> validate_cantilever_gravity_csm3(bool quick) {
     vv->step(model, dt);
   }
   const auto ox = analyse(t, ux), oy = analyse(t, uy);
-  const std::string src = "Turek & Hron 2006, CSM3 (thesis table 4.3/4.4, Ref 1)";
   const std::string note = fmt::format(
       "{} nodes, clamp (S.28), k_b = EI/ds, E/(1-nu^2) = {:.4g} Pa, lumped mass {:g} kg, "
       "velocity Verlet dt = {:.3g} s, {} periods in {:g} s",
       n, Ep, rho * h * b * L, dt, oy.periods, t_end);
-  const double tol = 0.02;
-  return {row(cname, "ux mean [m]", -14.305e-3, src, ox.mean, tol, note),
-          row(cname, "ux amplitude [m]", 14.305e-3, src, ox.amplitude, tol, note),
-          row(cname, "ux frequency [Hz]", 1.0995, src, ox.frequency, tol, note),
-          row(cname, "uy mean [m]", -63.607e-3, src, oy.mean, tol, note),
-          row(cname, "uy amplitude [m]", 65.160e-3, src, oy.amplitude, tol, note),
-          row(cname, "uy frequency [Hz]", 1.0995, src, oy.frequency, tol, note)};
+  return {measured("ux mean [m]", ox.mean, note),
+          measured("ux amplitude [m]", ox.amplitude, note),
+          measured("ux frequency [Hz]", ox.frequency, note),
+          measured("uy mean [m]", oy.mean, note),
+          measured("uy amplitude [m]", oy.amplitude, note),
+          measured("uy frequency [Hz]", oy.frequency, note)};
 }
 
 namespace {
@@ -296,17 +284,6 @@ double relax(Model<Dim>& model, double omega_ref, double f_ref, double tol, long
     }
   }
   return r / f_ref;
-}
-
-// lambda solving g(lambda) = 0 on [1, 3] by bisection (g increasing from negative).
-template <class G>
-double solve_stretch(G g) {
-  double lo = 1.0, hi = 3.0;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (g(mid) < 0.0 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
 }
 
 struct Ico {
@@ -467,8 +444,7 @@ void run_plate(PlateRun& run) {
   run.L = L;
 }
 
-std::vector<ValidationRow> validate_plate_bending_3d(bool quick) {
-  const std::string cname = "plate-bending-3d";
+std::vector<Measurement> validate_plate_bending_3d(bool quick) {
   struct Variant {
     const char* name;
     bool four;
@@ -477,27 +453,21 @@ std::vector<ValidationRow> validate_plate_bending_3d(bool quick) {
   const std::vector<Variant> variants = {{"2-triangle, clamped at x=0", false, 0},
                                          {"2-triangle, clamped at y=0", false, 1},
                                          {"4-triangle, clamped at x=0", true, 0}};
-  std::vector<ValidationRow> rows;
+  std::vector<Measurement> out;
   for (const auto& var : variants)
     for (double alpha : {0.01, 2.0}) {
       const bool small = alpha < 0.1;
       const std::vector<int> ns = quick ? (small ? std::vector<int>{8, 16} : std::vector<int>{8})
                                         : std::vector<int>{16, 32, 64};
-      // reference tip (s, z): beam, or the extensible elastica (S.21) with EI = D W, EA = E h W
+      // small load: the tip deflection (vs the beam); large load: tip z and x (vs the extensible
+      // elastica (S.21) with EI = D W, EA = E h W)
       std::vector<double> z, s;
-      PlateRun last;
-      auto add = [&](const PlateRun& ref, const std::string& tag, double tz, double ts, double tol,
-                     const std::string& note) {
+      auto add = [&](const std::string& tag, double tz, double ts, const std::string& note) {
         if (small) {
-          rows.push_back(row(cname, "tip deflection, " + tag,
-                             -ref.q * ref.L * ref.L * ref.L / (3.0 * ref.D),
-                             "beam q L^3/(3 D) per unit width", tz, tol, note));
+          out.push_back(measured("tip deflection, " + tag, tz, note));
         } else {
-          const auto el = elastica_shooting(ref.q * ref.L, ref.L, ref.D * ref.L, ref.Eh * ref.L);
-          rows.push_back(row(cname, "tip z, " + tag, el.y, "extensible elastica (S.21), EI = D W",
-                             tz, tol, note));
-          rows.push_back(row(cname, "tip x, " + tag, el.x, "extensible elastica (S.21), EI = D W",
-                             ts, tol, note));
+          out.push_back(measured("tip z, " + tag, tz, note));
+          out.push_back(measured("tip x, " + tag, ts, note));
         }
       };
       for (int n : ns) {
@@ -507,11 +477,9 @@ std::vector<ValidationRow> validate_plate_bending_3d(bool quick) {
         run.axis = var.axis;
         run.alpha = alpha;
         run_plate(run);
-        last = run;
         z.push_back(run.tip_z);
         s.push_back(run.tip_s);
-        const double tol = !quick && n == ns.back() ? 0.03 : inf;
-        add(run, fmt::format("{}, n={}, alpha={:g}", var.name, n, alpha), run.tip_z, run.tip_s, tol,
+        add(fmt::format("{}, n={}, alpha={:g}", var.name, n, alpha), run.tip_z, run.tip_s,
             fmt::format("clamp (S.28), c = {:.4g}; Newton {} its, {} factorizations, residual "
                         "{:.1e}; tip z from {:.5g} to {:.5g} across the side (twist)",
                         cantilever_plate_factor(var.four), run.newton, run.factorizations,
@@ -522,10 +490,9 @@ std::vector<ValidationRow> validate_plate_bending_3d(bool quick) {
       const auto k = z.size() - 1;
       const double p = std::log2(std::abs(z[k - 1] - z[k - 2]) / std::abs(z[k] - z[k - 1]));
       const double r = std::pow(2.0, p) - 1.0;
-      add(last,
-          fmt::format("{}, n->inf (Richardson, observed order {:.2f}), alpha={:g}", var.name, p,
+      add(fmt::format("{}, n->inf (Richardson, observed order {:.2f}), alpha={:g}", var.name, p,
                       alpha),
-          z[k] + (z[k] - z[k - 1]) / r, s[k] + (s[k] - s[k - 1]) / r, inf,
+          z[k] + (z[k] - z[k - 1]) / r, s[k] + (s[k] - s[k - 1]) / r,
           "extrapolated from n = 16, 32, 64 with their observed order (the free sides limit it, "
           "method S.28)");
       PlateRun thesis;
@@ -535,28 +502,26 @@ std::vector<ValidationRow> validate_plate_bending_3d(bool quick) {
       thesis.alpha = alpha;
       thesis.thesis_clamp = true;
       run_plate(thesis);
-      add(thesis,
-          fmt::format("{}, n={}, alpha={:g}, two pinned rows + clamp term (S.15d)", var.name,
+      add(fmt::format("{}, n={}, alpha={:g}, two pinned rows + clamp term (S.15d)", var.name,
                       thesis.n, alpha),
-          thesis.tip_z, thesis.tip_s, inf,
+          thesis.tip_z, thesis.tip_s,
           fmt::format("the thesis's clamp (pin_two_rows), c = {:.4g} x {:.4g}",
                       cantilever_plate_factor(var.four), plate_clamp_term(thesis.n, var.four)));
     }
-  return rows;
+  return out;
 }
 
-std::vector<ValidationRow> validate_inflated_ring(bool quick) {
+std::vector<Measurement> validate_inflated_ring(bool quick) {
   // Ring R0 = 1 m, E = 1e4 Pa, h = 0.01 m, b = 1 m (E h = 100 N/m), bending k_b from EI with
   // the rest (circular) angle, enclosed-area penalty kV = 20 N/m, pressure p.
   // Analytic (thin ring, uniform dilation lambda = R/R0; hoop tension T = E h (lambda - 1)
   // per span, pressure load reduced by the area penalty):
-  //   E h (lambda - 1) = (p - kV (lambda^2 - 1)) R0 lambda.
-  const std::string cname = "inflated-ring";
+  //   E h (lambda - 1) = (p - kV (lambda^2 - 1)) R0 lambda  (its root: reference.csv, SOURCE.md).
   const double R0 = 1.0, E = 1e4, h = 0.01, kV = 20.0, M = 1.0;
   const std::vector<int> ns = quick ? std::vector<int>{64} : std::vector<int>{32, 64, 128};
   const std::vector<double> ps =
       quick ? std::vector<double>{10.0} : std::vector<double>{2.0, 10.0, 30.0};
-  std::vector<ValidationRow> rows;
+  std::vector<Measurement> out;
   for (int n : ns)
     for (double p : ps) {
       std::vector<std::array<int, 2>> cells;
@@ -582,26 +547,23 @@ std::vector<ValidationRow> validate_inflated_ring(bool quick) {
       Vec2 c{};
       for (const auto& q : model.membrane().positions()) c += q / n;
       for (const auto& q : model.membrane().positions()) Rm += norm(q - c) / n;
-      const double lam = solve_stretch(
-          [&](double l) { return E * h * (l - 1.0) - (p - kV * (l * l - 1.0)) * R0 * l; });
-      rows.push_back(row(cname, fmt::format("mean radius, n={}, p={:g} Pa", n, p), lam * R0,
-                         "thin-ring hoop balance (analytic), SOURCE.md", Rm, 0.01,
-                         fmt::format("relaxed {} steps, residual {:.1e} of p*ds", steps, res)));
+      out.push_back(measured(fmt::format("mean radius, n={}, p={:g} Pa", n, p), Rm,
+                             fmt::format("relaxed {} steps, residual {:.1e} of p*ds", steps, res)));
     }
-  return rows;
+  return out;
 }
 
-std::vector<ValidationRow> validate_inflated_sphere(bool quick) {
+std::vector<Measurement> validate_inflated_sphere(bool quick) {
   // Sphere R0 = 1 m, Van Gelder springs E h = 100 N/m (nu = 0 form, eq. 2.35), bending
   // B = 1e-3 N m (sphere calibration, rest angles), volume penalty kV = 50 Pa, pressure p.
   // Analytic (uniform dilation lambda of the network, energy per area 3/2 E h (lambda-1)^2
-  // from sum_e k_e L0^2 = 3 E h A0):  E h (lambda - 1) = (p - kV (lambda^3 - 1)) R0 lambda^2/3.
-  const std::string cname = "inflated-sphere";
+  // from sum_e k_e L0^2 = 3 E h A0):  E h (lambda - 1) = (p - kV (lambda^3 - 1)) R0 lambda^2/3
+  // (its root: reference.csv, SOURCE.md).
   const double R0 = 1.0, E = 1e4, h = 0.01, kV = 50.0, B = 1e-3, M = 1.0;
   const std::vector<int> levels = quick ? std::vector<int>{3} : std::vector<int>{2, 3, 4};
   const std::vector<double> ps =
       quick ? std::vector<double>{20.0} : std::vector<double>{5.0, 20.0, 60.0};
-  std::vector<ValidationRow> rows;
+  std::vector<Measurement> out;
   for (int lv : levels)
     for (double p : ps) {
       const auto ico = icosphere_mesh(lv, R0);
@@ -622,14 +584,11 @@ std::vector<ValidationRow> validate_inflated_sphere(bool quick) {
       Vec3 c{};
       for (const auto& q : model.membrane().positions()) c += q / nn;
       for (const auto& q : model.membrane().positions()) Rm += norm(q - c) / nn;
-      const double lam = solve_stretch([&](double l) {
-        return E * h * (l - 1.0) - (p - kV * (l * l * l - 1.0)) * R0 * l * l / 3.0;
-      });
-      rows.push_back(row(cname, fmt::format("mean radius, {} nodes, p={:g} Pa", nn, p), lam * R0,
-                         "uniform dilation of the spring network (analytic), SOURCE.md", Rm, 0.01,
-                         fmt::format("relaxed {} steps, residual {:.1e} of p*A/n", steps, res)));
+      out.push_back(
+          measured(fmt::format("mean radius, {} nodes, p={:g} Pa", nn, p), Rm,
+                   fmt::format("relaxed {} steps, residual {:.1e} of p*A/n", steps, res)));
     }
-  return rows;
+  return out;
 }
 
 } // namespace velum::structure

@@ -1,7 +1,7 @@
 #pragma once
-/// \file Standalone validations of the structure model. Each returns one row per
-/// checked number; `quick` runs a coarse variant for CI. The `velum validate` command prints
-/// the rows; SOURCE.md in validation/<case>/ lists every reference value and its origin.
+/// \file Standalone validations of the structure model. Each returns the numbers it measured
+/// (velum::Measurement); `quick` runs a coarse variant for CI. `velum validate` judges them
+/// against validation/<case>/reference.csv; SOURCE.md beside it gives every reference's origin.
 #include "velum/core/validation_row.hpp"
 #include "velum/structure/force_term.hpp"
 
@@ -10,9 +10,6 @@
 #include <vector>
 
 namespace velum::structure {
-
-/// One compared number.
-using ValidationRow = velum::ValidationRow; // core/validation_row.hpp
 
 /// Settings and result of one damped tip-loaded cantilever run (thesis table 4.1).
 struct TipLoadRun {
@@ -35,17 +32,18 @@ struct TipLoadRun {
 /// gamma = 2 sqrt(k_b m_i) eq. 4.2) until steady.
 void run_tip_load(TipLoadRun& run);
 
-/// cantilever-tip-load: tip x, y vs the extensible elastica (and the inextensible elastica,
-/// reported) for P in {0.39, 1.96, 3.92, 7.84, 11.76} N, n in {4..128}, both energies, and
-/// alpha = P L^2/EI in {1, 2, 5} for n >= 64, clamp (S.28) with k_b = EI/ds; the thesis's
-/// discretisation at P = 3.92 N; the observed order at alpha = 1 (n = 32, 64, 128). Goal: error
-/// < 1% for n >= 32, order 2 +- 0.2. quick: n in {8, 32}, P in {0.39, 11.76} N, alpha 5 at
-/// n = 64, W^F only, the thesis's at n = 32, the order from n = 16, 32.
-std::vector<ValidationRow> validate_cantilever_tip_load(bool quick);
+/// cantilever-tip-load: tip x, y (compared with the extensible elastica; the inextensible
+/// elastica's difference in the note) for P in {0.39, 1.96, 3.92, 7.84, 11.76} N, n in {4..128},
+/// both energies, and alpha = P L^2/EI in {1, 2, 5} for n >= 64, clamp (S.28) with k_b = EI/ds;
+/// the thesis's discretisation at P = 3.92 N; the observed order of the tip-y error at alpha = 1
+/// (n = 32, 64, 128). quick: n in {8, 32}, P in {0.39, 11.76} N, alpha 5 at n = 64, W^F only,
+/// the thesis's at n = 32, the order from n = 16, 32. A run that does not reach its static
+/// equilibrium gives unusable tips.
+std::vector<Measurement> validate_cantilever_tip_load(bool quick);
 
-/// cantilever-gravity-csm3: Turek & Hron CSM3 tip displacement mean, amplitude, frequency.
-/// 64 nodes (thesis table 4.2); quick: 5 s instead of 10 s of simulated time.
-std::vector<ValidationRow> validate_cantilever_gravity_csm3(bool quick);
+/// cantilever-gravity-csm3: the tip displacement's mean, amplitude and frequency (Turek & Hron
+/// CSM3), 64 nodes (thesis table 4.2); quick: 5 s instead of 10 s of simulated time.
+std::vector<Measurement> validate_cantilever_gravity_csm3(bool quick);
 
 /// One static square-plate run of plate-bending-3d: plate L = W = 1 m, E = 1e6 Pa, nu = 0.3,
 /// h = 0.05 m (D = E h^3/(12(1 - nu^2))), n x n squares of 2 triangles (one diagonal) or 4
@@ -80,18 +78,20 @@ double plate_clamp_term(int n, bool four);
 
 /// plate-bending-3d: square plate clamped on one side, uniform line load on the opposite side;
 /// 2-triangle mesh clamped along x and along y, 4-triangle mesh; k_b of (S.15c). Small load
-/// (alpha = 0.01) vs the beam q L^3/(3 D), large load (alpha = 2) vs the extensible elastica,
-/// n in {16, 32, 64}, clamp (S.28); goal 3% at n = 64; also reported: the n -> infinity
-/// extrapolation with the observed order, and the thesis's two pinned rows with the clamp term
-/// (S.15d). quick: n = 8, 16 (small load), n = 8 (large load), reported, not gated.
-std::vector<ValidationRow> validate_plate_bending_3d(bool quick);
+/// (alpha = 0.01): the tip deflection (compared with the beam q L^3/(3 D)); large load
+/// (alpha = 2): tip z and x (compared with the extensible elastica); n in {16, 32, 64}, clamp
+/// (S.28); also the n -> infinity extrapolation with the observed order, and the thesis's two
+/// pinned rows with the clamp term (S.15d). quick: n = 8, 16 (small load), n = 8 (large load).
+std::vector<Measurement> validate_plate_bending_3d(bool quick);
 
-/// inflated-ring: a closed 2D ring (springs, bending, volume/global = enclosed area, pressure)
-/// reaches the radius of the analytic hoop-tension balance; quick: 64 nodes and one pressure.
-std::vector<ValidationRow> validate_inflated_ring(bool quick);
+/// inflated-ring: the relaxed mean radius of a closed 2D ring (springs, bending, volume/global =
+/// enclosed area, pressure), compared with the analytic hoop-tension balance; quick: 64 nodes
+/// and one pressure.
+std::vector<Measurement> validate_inflated_ring(bool quick);
 
-/// inflated-sphere: a closed icosphere (Van Gelder springs, bending, volume/global, pressure)
-/// reaches the analytic equibiaxial radius; quick: 642 nodes and one pressure.
-std::vector<ValidationRow> validate_inflated_sphere(bool quick);
+/// inflated-sphere: the relaxed mean radius of a closed icosphere (Van Gelder springs, bending,
+/// volume/global, pressure), compared with the analytic equibiaxial dilation; quick: 642 nodes
+/// and one pressure.
+std::vector<Measurement> validate_inflated_sphere(bool quick);
 
 } // namespace velum::structure
