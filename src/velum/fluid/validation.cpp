@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <fmt/format.h>
-#include <limits>
 #include <numbers>
 
 namespace velum::fluid::validation {
@@ -61,15 +60,6 @@ double rms_pressure_error(const NavierStokes<Dim>& ns,
     return e * e;
   });
   return std::sqrt(s / cnt);
-}
-
-ValidationRow min_row(const std::string& c, const std::string& q, double required,
-                      const std::string& src, double value) {
-  return check_at_least(c, q, required, src, value);
-}
-ValidationRow max_row(const std::string& c, const std::string& q, double limit,
-                      const std::string& src, double value) {
-  return check_at_most(c, q, limit, src, value);
 }
 
 } // namespace
@@ -135,19 +125,12 @@ TaylorGreenErrors beltrami_3d_run(int n, double dt, double t_end, double nu, dou
 
 namespace {
 
-constexpr const char* kTgSource =
-    "Taylor & Green (1937); exact decaying solution, e.g. Kim & Moin, J. "
-    "Comput. Phys. 59 (1985) 308";
-constexpr const char* kAbcSource =
-    "Arnold-Beltrami-Childress flow: Dombre et al., J. Fluid Mech. 167 "
-    "(1986) 353; exact NS solution decaying as exp(-nu t)";
-constexpr const char* kOrder = "second order: ratio >= 3.5 per halving";
-constexpr double kDivLimit = 1e-12; // max|div u| h / U after every projection: round-off
-
+// The error ratios per halving (labels[i] -> labels[i + 1]) of u and/or p, and the largest
+// divergence number over the runs.
 template <class Run>
-void convergence_rows(std::vector<ValidationRow>& rows, const std::string& name,
-                      const std::string& what, const std::vector<std::string>& labels, Run run,
-                      bool u_rows, bool p_rows, const std::string& src) {
+void convergence_measurements(std::vector<Measurement>& out, const std::string& name,
+                              const std::string& what, const std::vector<std::string>& labels,
+                              Run run, bool u_rows, bool p_rows) {
   std::vector<TaylorGreenErrors> e;
   for (std::size_t i = 0; i < labels.size(); ++i) e.push_back(run(i));
   double div = 0.0;
@@ -159,20 +142,19 @@ void convergence_rows(std::vector<ValidationRow>& rows, const std::string& name,
   for (std::size_t i = 0; i + 1 < e.size(); ++i) {
     const std::string step = labels[i] + "->" + labels[i + 1];
     if (u_rows)
-      rows.push_back(min_row(name, fmt::format("L2(u) ratio, {} {}", what, step), 3.5,
-                             std::string(kOrder) + "; " + src, e[i].l2_u / e[i + 1].l2_u));
+      out.push_back(
+          measured(fmt::format("L2(u) ratio, {} {}", what, step), e[i].l2_u / e[i + 1].l2_u));
     if (p_rows)
-      rows.push_back(min_row(name, fmt::format("L2(p) ratio, {} {}", what, step), 3.5,
-                             std::string(kOrder) + "; " + src, e[i].l2_p / e[i + 1].l2_p));
+      out.push_back(
+          measured(fmt::format("L2(p) ratio, {} {}", what, step), e[i].l2_p / e[i + 1].l2_p));
   }
-  rows.push_back(
-      max_row(name, fmt::format("max |div u| h/U, {}", what), kDivLimit, "round-off", div));
+  out.push_back(measured(fmt::format("max |div u| h/U, {}", what), div));
 }
 
 } // namespace
 
-std::vector<ValidationRow> taylor_green_2d(bool quick) {
-  std::vector<ValidationRow> rows;
+std::vector<Measurement> taylor_green_2d(bool quick) {
+  std::vector<Measurement> out;
   const std::string name = "taylor-green-2d";
   // Space: nu = 0.1, U = 1 and a small dt so the time error (~1e-10) is far below the space error.
   {
@@ -180,10 +162,10 @@ std::vector<ValidationRow> taylor_green_2d(bool quick) {
     const double t_end = quick ? 0.5 : 1.0;
     std::vector<std::string> labels;
     for (int v : n) labels.push_back(std::to_string(v) + "^2");
-    convergence_rows(
-        rows, name, "grid", labels,
+    convergence_measurements(
+        out, name, "grid", labels,
         [&](std::size_t i) { return taylor_green_2d_run(n[i], 0.005, t_end, 0.1, 1.0); }, true,
-        true, kTgSource);
+        true);
   }
   // Time: at the CFL limit the space error would hide the time error (their ratio is (nu dt/h)^2),
   // so u is compared with the exact solution of the space-discrete equations (semi-discrete, F.27)
@@ -193,69 +175,66 @@ std::vector<ValidationRow> taylor_green_2d(bool quick) {
     const int n = 128;
     const std::vector<double> dt{0.2, 0.1, 0.05};
     const std::vector<std::string> labels{"0.2", "0.1", "0.05"};
-    convergence_rows(
-        rows, name, "dt (U=0.05, nu=1, vs exact)", labels,
-        [&](std::size_t i) { return taylor_green_2d_run(n, dt[i], 1.0, 1.0, 0.05); }, true, true,
-        kTgSource);
+    convergence_measurements(
+        out, name, "dt (U=0.05, nu=1, vs exact)", labels,
+        [&](std::size_t i) { return taylor_green_2d_run(n, dt[i], 1.0, 1.0, 0.05); }, true, true);
     const int n2 = quick ? 32 : 64;
     const double d0 = quick ? 0.08 : 0.04;
     const std::vector<double> dt2{d0, d0 / 2, d0 / 4};
     const std::vector<std::string> labels2{fmt::format("{:g}", dt2[0]), fmt::format("{:g}", dt2[1]),
                                            fmt::format("{:g}", dt2[2])};
-    convergence_rows(
-        rows, name, "dt (U=1, nu=0.1, u vs semi-discrete)", labels2,
+    convergence_measurements(
+        out, name, "dt (U=1, nu=0.1, u vs semi-discrete)", labels2,
         [&](std::size_t i) { return taylor_green_2d_run(n2, dt2[i], 1.0, 0.1, 1.0, true); }, true,
-        false, kTgSource);
+        false);
     // The factorised viscous solve (F.29) keeps both orders: its splitting error is O(dt^3) per
     // step in delta form.
     // u against the semi-discrete solution: for this mode (equal eigenvalues along x and y) a
     // delta-form ADI step is exactly two CN half steps, so its time error at dt is CN's at dt/2,
     // and against the exact solution the smallest dt would meet the space error.
-    convergence_rows(
-        rows, name, "dt (U=0.05, nu=1, u vs semi-discrete, p vs exact, ADI)", labels,
+    convergence_measurements(
+        out, name, "dt (U=0.05, nu=1, u vs semi-discrete, p vs exact, ADI)", labels,
         [&](std::size_t i) {
           return taylor_green_2d_run(n, dt[i], 1.0, 1.0, 0.05, true, ViscousSolver::adi);
         },
-        true, true, kTgSource);
-    convergence_rows(
-        rows, name, "dt (U=1, nu=0.1, u vs semi-discrete, ADI)", labels2,
+        true, true);
+    convergence_measurements(
+        out, name, "dt (U=1, nu=0.1, u vs semi-discrete, ADI)", labels2,
         [&](std::size_t i) {
           return taylor_green_2d_run(n2, dt2[i], 1.0, 0.1, 1.0, true, ViscousSolver::adi);
         },
-        true, false, kTgSource);
+        true, false);
   }
-  return rows;
+  return out;
 }
 
-std::vector<ValidationRow> taylor_green_3d(bool quick) {
-  std::vector<ValidationRow> rows;
+std::vector<Measurement> taylor_green_3d(bool quick) {
+  std::vector<Measurement> out;
   const std::string name = "taylor-green-3d";
   {
     const std::vector<int> n = quick ? std::vector<int>{8, 16, 32} : std::vector<int>{16, 32, 64};
     const double t_end = quick ? 0.2 : 0.5;
     std::vector<std::string> labels;
     for (int v : n) labels.push_back(std::to_string(v) + "^3");
-    convergence_rows(
-        rows, name, "grid", labels,
-        [&](std::size_t i) { return beltrami_3d_run(n[i], 0.01, t_end, 0.1, 1.0); }, true, true,
-        kAbcSource);
+    convergence_measurements(
+        out, name, "grid", labels,
+        [&](std::size_t i) { return beltrami_3d_run(n[i], 0.01, t_end, 0.1, 1.0); }, true, true);
   }
   {
     const int n = quick ? 16 : 32;
     const std::vector<double> dt{0.4, 0.2, 0.1};
     const std::vector<std::string> labels{"0.4", "0.2", "0.1"};
-    convergence_rows(
-        rows, name, "dt (U=0.05, nu=1, u vs semi-discrete, p vs exact)", labels,
-        [&](std::size_t i) { return beltrami_3d_run(n, dt[i], 1.2, 1.0, 0.05, true); }, true, true,
-        kAbcSource);
-    convergence_rows(
-        rows, name, "dt (U=0.05, nu=1, u vs semi-discrete, p vs exact, ADI)", labels,
+    convergence_measurements(
+        out, name, "dt (U=0.05, nu=1, u vs semi-discrete, p vs exact)", labels,
+        [&](std::size_t i) { return beltrami_3d_run(n, dt[i], 1.2, 1.0, 0.05, true); }, true, true);
+    convergence_measurements(
+        out, name, "dt (U=0.05, nu=1, u vs semi-discrete, p vs exact, ADI)", labels,
         [&](std::size_t i) {
           return beltrami_3d_run(n, dt[i], 1.2, 1.0, 0.05, true, ViscousSolver::adi);
         },
-        true, true, kAbcSource);
+        true, true);
   }
-  return rows;
+  return out;
 }
 
 namespace {
@@ -264,7 +243,7 @@ namespace {
 /// discrete steady solution (method §8, (F.28)) is the parabola shifted by a h^2 / 4, a = g/(2 nu),
 /// because the wall ghost value mirrors linearly (F.14).
 template <int Dim>
-void poiseuille_body_force(std::vector<ValidationRow>& rows, int ny,
+void poiseuille_body_force(std::vector<Measurement>& out, int ny,
                            ViscousSolver viscous = ViscousSolver::exact) {
   const double nu = 1.0, g = 8.0, height = 1.0, a = g / (2 * nu);
   std::array<int, Dim> n{};
@@ -304,21 +283,18 @@ void poiseuille_body_force(std::vector<ValidationRow>& rows, int ny,
                      max_over_box(ns.layout(), ns.points(c), [&](std::ptrdiff_t idx, const auto&) {
                        return std::abs(ns.u(c).data()[idx]);
                      }));
-  const std::string name = "poiseuille";
   const std::string tag =
       fmt::format("{}D body force, ny={}{}", Dim, ny, viscous == ViscousSolver::adi ? ", ADI" : "");
-  const char* src = "exact steady solution of the discrete equations (F.28)";
-  rows.push_back(max_row(name, "max|u - u_exact|/U, " + tag, 1e-10, src, err / umax));
-  rows.push_back(max_row(name, "max|cross-flow|/U, " + tag, 1e-10, src, cross / umax));
-  rows.push_back(max_row(name, "|mean(u - parabola) - a h^2/4| (wall-ghost offset), " + tag, 1e-10,
-                         "(F.28): the O(h^2) wall-ghost offset a h^2/4",
+  out.push_back(measured("max|u - u_exact|/U, " + tag, err / umax));
+  out.push_back(measured("max|cross-flow|/U, " + tag, cross / umax));
+  out.push_back(measured("|mean(u - parabola) - a h^2/4| (wall-ghost offset), " + tag,
                          std::abs(offset - a * h * h / 4)));
-  rows.push_back(max_row(name, "max |div u| h/U, " + tag, kDivLimit, "round-off", div));
+  out.push_back(measured("max |div u| h/U, " + tag, div));
 }
 
 /// The same channel fed by the discrete steady profile at x = 0 with a convective outflow at
 /// x = L: the steady state is u = profile everywhere and a uniform pressure gradient -g.
-void poiseuille_inflow_outflow(std::vector<ValidationRow>& rows, int ny,
+void poiseuille_inflow_outflow(std::vector<Measurement>& out, int ny,
                                ViscousSolver viscous = ViscousSolver::exact) {
   const double nu = 1.0, g = 8.0, height = 1.0, a = g / (2 * nu);
   GridSpec<2> grid = GridSpec<2>::box({2 * ny, ny}, {{2.0 * height, height}});
@@ -349,19 +325,17 @@ void poiseuille_inflow_outflow(std::vector<ValidationRow>& rows, int ny,
   const double gerr = max_over_box(ns.layout(), b, [&](std::ptrdiff_t idx, const auto&) {
     return std::abs((p[idx] - p[idx - 1]) / grid.spacing[0] + g);
   });
-  const std::string name = "poiseuille";
   const std::string tag =
       fmt::format("2D inflow/outflow, ny={}{}", ny, viscous == ViscousSolver::adi ? ", ADI" : "");
-  const char* src = "exact steady solution of the discrete equations (F.28)";
-  rows.push_back(max_row(name, "max|u - u_exact|/U, " + tag, 1e-10, src, err / umax));
-  rows.push_back(max_row(name, "max|v|/U, " + tag, 1e-10, src, cross / umax));
-  rows.push_back(max_row(name, "max|dp/dx + g|/g, " + tag, 1e-10, src, gerr / g));
-  rows.push_back(max_row(name, "max |div u| h/U, " + tag, kDivLimit, "round-off", div));
+  out.push_back(measured("max|u - u_exact|/U, " + tag, err / umax));
+  out.push_back(measured("max|v|/U, " + tag, cross / umax));
+  out.push_back(measured("max|dp/dx + g|/g, " + tag, gerr / g));
+  out.push_back(measured("max |div u| h/U, " + tag, div));
 }
 
 /// A uniform stream enters at x-, leaves at x+, sides periodic (or slip); it must stay uniform.
 template <int Dim>
-void free_stream_case(std::vector<ValidationRow>& rows, int n, bool slip_sides) {
+void free_stream_case(std::vector<Measurement>& out, int n, bool slip_sides) {
   std::array<int, Dim> cells{};
   Vec<Dim> len, U;
   for (int d = 0; d < Dim; ++d) {
@@ -395,34 +369,33 @@ void free_stream_case(std::vector<ValidationRow>& rows, int n, bool slip_sides) 
                  }));
   const std::string tag =
       fmt::format("{}D, {} sides, {} steps", Dim, slip_sides ? "slip" : "periodic", 50);
-  rows.push_back(max_row("free-stream", "max|u - U|/|U|, " + tag, 1e-12,
-                         "uniform flow is an exact solution", dev / norm(U)));
-  rows.push_back(max_row("free-stream", "max |div u| h/U, " + tag, kDivLimit, "round-off", div));
+  out.push_back(measured("max|u - U|/|U|, " + tag, dev / norm(U)));
+  out.push_back(measured("max |div u| h/U, " + tag, div));
 }
 
 } // namespace
 
-std::vector<ValidationRow> poiseuille(bool quick) {
-  std::vector<ValidationRow> rows;
+std::vector<Measurement> poiseuille(bool quick) {
+  std::vector<Measurement> out;
   const int ny = quick ? 16 : 32;
-  poiseuille_body_force<2>(rows, ny);
-  poiseuille_body_force<3>(rows, ny);
-  poiseuille_inflow_outflow(rows, ny);
+  poiseuille_body_force<2>(out, ny);
+  poiseuille_body_force<3>(out, ny);
+  poiseuille_inflow_outflow(out, ny);
   // The factorised viscous solve in delta form (F.29) has the exact solver's steady states.
-  poiseuille_body_force<2>(rows, ny, ViscousSolver::adi);
-  poiseuille_body_force<3>(rows, ny, ViscousSolver::adi);
-  poiseuille_inflow_outflow(rows, ny, ViscousSolver::adi);
-  return rows;
+  poiseuille_body_force<2>(out, ny, ViscousSolver::adi);
+  poiseuille_body_force<3>(out, ny, ViscousSolver::adi);
+  poiseuille_inflow_outflow(out, ny, ViscousSolver::adi);
+  return out;
 }
 
-std::vector<ValidationRow> free_stream(bool quick) {
-  std::vector<ValidationRow> rows;
+std::vector<Measurement> free_stream(bool quick) {
+  std::vector<Measurement> out;
   const int n = quick ? 8 : 16;
-  free_stream_case<2>(rows, 2 * n, false);
-  free_stream_case<2>(rows, 2 * n, true);
-  free_stream_case<3>(rows, n, false);
-  free_stream_case<3>(rows, n, true);
-  return rows;
+  free_stream_case<2>(out, 2 * n, false);
+  free_stream_case<2>(out, 2 * n, true);
+  free_stream_case<3>(out, n, false);
+  free_stream_case<3>(out, n, true);
+  return out;
 }
 
 namespace {
@@ -464,7 +437,7 @@ constexpr double kBotellaV1000[17] = {0.0000000,  -0.2279225, -0.2936869, -0.355
 
 } // namespace
 
-std::vector<ValidationRow> lid_driven_cavity(double re, int n, double tolerance) {
+std::vector<Measurement> lid_driven_cavity(double re, int n) {
   VELUM_CHECK(re == 100.0 || re == 1000.0,
               "lid-driven cavity: reference data exist for Re = 100 and 1000, not {}", re);
   const double lid = 1.0, nu = lid * 1.0 / re;
@@ -535,61 +508,47 @@ std::vector<ValidationRow> lid_driven_cavity(double re, int n, double tolerance)
       dv_bp.add(std::abs(vi - kBotellaV1000[i]), kGhiaX[i]);
     }
   }
-  const std::string name = "lid-driven-cavity";
   const std::string tag = fmt::format("Re={:g}, {}^2", re, n);
-  // A deviation row: checked against `tolerance` (in lid speeds), or reported when it is +inf
-  // (the quick variant, which `velum validate --quick` compares with its recorded value).
-  auto deviation = [&](const std::string& q, const std::string& src, double value) {
-    return std::isinf(tolerance) ? report_row(name, q, 0.0, src, value, false)
-                                 : max_row(name, q, tolerance, src, value);
-  };
-  const char* src = "Ghia, Ghia & Shin, J. Comput. Phys. 48 (1982) 387, Tables I-II";
-  std::vector<ValidationRow> rows;
+  std::vector<Measurement> out;
   const std::string qu = fmt::format("max|u - u_Ghia|/U_lid on x=0.5 (y={:.4f}), {}", du.at, tag);
   const std::string qv = fmt::format("max|v - v_Ghia|/U_lid on y=0.5 (x={:.4f}), {}", dv.at, tag);
   if (!high) {
-    rows.push_back(deviation(qu, src, du.max / lid));
-    rows.push_back(deviation(qv, src, dv.max / lid));
+    out.push_back(measured(qu, du.max / lid));
+    out.push_back(measured(qv, dv.max / lid));
   } else {
-    // Re = 1000: Botella & Peyret's converged spectral solution is the checked reference; Ghia's
-    // 129^2 table is itself up to 1.85 % of U_lid off it in the right-wall layer (SOURCE.md), so
-    // a solution converging to the true one cannot meet 1 % there: reported beside it.
-    const char* bp = "Botella & Peyret, Comput. Fluids 27 (1998) 421, Tables 9-10";
-    rows.push_back(deviation(fmt::format("max|u - u_B&P|/U_lid (y={:.4f}), {}", du_bp.at, tag), bp,
-                             du_bp.max / lid));
-    rows.push_back(deviation(fmt::format("max|v - v_B&P|/U_lid (x={:.4f}), {}", dv_bp.at, tag), bp,
-                             dv_bp.max / lid));
-    const std::string why = std::string(src) +
-                            "; reported: the table is up to 1.85 % of U_lid off Botella & "
-                            "Peyret at x = 0.9453 (under-resolved wall layer, SOURCE.md)";
-    rows.push_back(report_row(name, qu, 0.0, why, du.max / lid, false));
-    rows.push_back(report_row(name, qv, 0.0, why, dv.max / lid, false));
+    // Re = 1000: Botella & Peyret's converged spectral solution is the reference the deviations
+    // are held to; Ghia's 129^2 table is itself up to 1.85 % of U_lid off it in the right-wall
+    // layer (SOURCE.md), so the deviation from Ghia is measured beside it.
+    out.push_back(measured(fmt::format("max|u - u_B&P|/U_lid (y={:.4f}), {}", du_bp.at, tag),
+                           du_bp.max / lid));
+    out.push_back(measured(fmt::format("max|v - v_B&P|/U_lid (x={:.4f}), {}", dv_bp.at, tag),
+                           dv_bp.max / lid));
+    out.push_back(measured(qu, du.max / lid));
+    out.push_back(measured(qv, dv.max / lid));
   }
-  rows.push_back(
-      max_row(name, "steady: max|u^{n+1}-u^n|/dt, " + tag, 1e-5, "steady-state check", residual));
-  rows.push_back(max_row(name, "steady: max|du/dt| over the last time unit, " + tag, 1e-5,
-                         "steady-state check", change));
-  rows.push_back(max_row(name, "max |div u| h/U, " + tag, kDivLimit, "round-off", div));
-  return rows;
+  out.push_back(measured("steady: max|u^{n+1}-u^n|/dt, " + tag, residual));
+  out.push_back(measured("steady: max|du/dt| over the last time unit, " + tag, change));
+  out.push_back(measured("max |div u| h/U, " + tag, div));
+  return out;
 }
 
 std::vector<std::string> case_names() {
   return {"taylor-green-2d", "taylor-green-3d", "poiseuille", "free-stream", "lid-driven-cavity"};
 }
 
-std::vector<ValidationRow> run_case(const std::string& name, bool quick) {
+std::vector<Measurement> run_case(const std::string& name, bool quick) {
   if (name == "taylor-green-2d") return taylor_green_2d(quick);
   if (name == "taylor-green-3d") return taylor_green_3d(quick);
   if (name == "poiseuille") return poiseuille(quick);
   if (name == "free-stream") return free_stream(quick);
   if (name == "lid-driven-cavity") {
-    // Quick: Re = 100 on 32^2, its deviations reported (velum validate --quick compares them
-    // with their recorded values; the fluid unit test holds them to 2 % of U_lid).
-    if (quick) return lid_driven_cavity(100.0, 32, std::numeric_limits<double>::infinity());
-    auto rows = lid_driven_cavity(100.0, 128, 0.01);
-    auto more = lid_driven_cavity(1000.0, 256, 0.01);
-    rows.insert(rows.end(), more.begin(), more.end());
-    return rows;
+    // Quick: Re = 100 on 32^2 (reference.csv reports its deviations; velum validate --quick
+    // compares them with their recorded values, the fluid unit test holds them to 2 % of U_lid).
+    if (quick) return lid_driven_cavity(100.0, 32);
+    auto out = lid_driven_cavity(100.0, 128);
+    auto more = lid_driven_cavity(1000.0, 256);
+    out.insert(out.end(), more.begin(), more.end());
+    return out;
   }
   const std::string hint = did_you_mean(name, case_names());
   throw Error(fmt::format("unknown fluid validation case '{}'{}; known cases: {}", name,

@@ -1,16 +1,14 @@
 #pragma once
 /// \file Verification and validation cases of the fluid solver (validation/<case>/SOURCE.md),
-/// exposed as functions for `velum validate` and for the quick unit tests.
+/// exposed as functions for `velum validate` and for the quick unit tests. Each case returns the
+/// numbers it measured (velum::Measurement); what they are judged against is data, in
+/// validation/<case>/reference.csv.
 #include "velum/core/validation_row.hpp"
 #include "velum/fluid/navier_stokes.hpp"
 #include <string>
 #include <vector>
 
 namespace velum::fluid::validation {
-
-/// One compared quantity (core/validation_row.hpp): convergence ratios are at-least rows,
-/// round-off and exact-solution errors at-most rows.
-using ValidationRow = velum::ValidationRow; // core/validation_row.hpp
 
 /// Errors of one Taylor-Green run against the exact solution.
 struct TaylorGreenErrors {
@@ -34,22 +32,24 @@ TaylorGreenErrors beltrami_3d_run(int n, double dt, double t_end, double nu, dou
                                   bool semi_discrete = false,
                                   ViscousSolver viscous = ViscousSolver::exact);
 
-/// Grid (n, 2n, 4n) and dt (dt, dt/2, dt/4) convergence; quick = smaller grids and shorter time.
-std::vector<ValidationRow> taylor_green_2d(bool quick);
-std::vector<ValidationRow> taylor_green_3d(bool quick);
+/// Grid (n, 2n, 4n) and dt (dt, dt/2, dt/4) convergence: the error ratios per halving and the
+/// largest divergence; quick = smaller grids and shorter time.
+std::vector<Measurement> taylor_green_2d(bool quick);
+std::vector<Measurement> taylor_green_3d(bool quick);
 
 /// Channel between no-slip walls: driven by a body force (periodic in x) and by a parabolic
-/// inflow with convective outflow; the steady state against the exact discrete solution.
-std::vector<ValidationRow> poiseuille(bool quick);
+/// inflow with convective outflow; the steady state's deviations from the exact discrete solution.
+std::vector<Measurement> poiseuille(bool quick);
 
-/// Uniform stream through an inflow/outflow box with periodic sides, 2D and 3D.
-std::vector<ValidationRow> free_stream(bool quick);
+/// Uniform stream through an inflow/outflow box with periodic sides, 2D and 3D: its deviation
+/// from uniform and the largest divergence.
+std::vector<Measurement> free_stream(bool quick);
 
-/// Lid-driven cavity at Reynolds number re (100 or 1000) on n^2 cells, run to a steady state and
-/// compared at the 17 + 17 centreline points with Ghia, Ghia & Shin (1982) Tables I and II
-/// (Re = 100) or Botella & Peyret (1998) Tables 9 and 10 (Re = 1000, Ghia's deviation reported
-/// beside it); `tolerance` in units of the lid speed, +inf: the deviations are reported.
-std::vector<ValidationRow> lid_driven_cavity(double re, int n, double tolerance);
+/// Lid-driven cavity at Reynolds number re (100 or 1000) on n^2 cells, run to a steady state: the
+/// largest deviation, in lid speeds, at the 17 + 17 centreline points from Ghia, Ghia & Shin
+/// (1982) Tables I and II (and, at Re = 1000, from Botella & Peyret (1998) Tables 9 and 10), the
+/// steady-state residuals and the largest divergence.
+std::vector<Measurement> lid_driven_cavity(double re, int n);
 
 /// The case names, as folders under validation/: taylor-green-2d, taylor-green-3d, poiseuille,
 /// free-stream, lid-driven-cavity.
@@ -58,9 +58,6 @@ std::vector<std::string> case_names();
 /// Runs one case by name; quick = the CI variant (seconds), else the full case (lid-driven-cavity
 /// full = Re 100 on 128^2 and Re 1000 on 256^2, minutes). Unknown names throw velum::Error with a
 /// did-you-mean and the list of cases.
-std::vector<ValidationRow> run_case(const std::string& name, bool quick);
-
-/// Prints rows as an aligned table (for logs and the CLI).
-using velum::format_rows;
+std::vector<Measurement> run_case(const std::string& name, bool quick);
 
 } // namespace velum::fluid::validation

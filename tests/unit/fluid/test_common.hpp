@@ -18,12 +18,12 @@ inline FluidParams test_params(double nu, double dt) {
 }
 
 /// Every row must pass; prints the whole table on failure so the numbers are in the log.
-inline void expect_all_pass(const std::vector<validation::ValidationRow>& rows) {
+inline void expect_all_pass(const std::vector<ValidationRow>& rows) {
   ASSERT_FALSE(rows.empty());
   bool all = true;
   for (const auto& r : rows) all = all && r.pass;
-  EXPECT_TRUE(all) << validation::format_rows(rows);
-  if (all) std::cout << validation::format_rows(rows);
+  EXPECT_TRUE(all) << format_rows(rows);
+  if (all) std::cout << format_rows(rows);
 }
 
 } // namespace velum::fluid::testing

@@ -1,39 +1,63 @@
 // Quick variants of the validation cases (validation/<case>/README.md); the full ones run from
-// `velum validate`. Each row compares with an exact solution or a published table.
+// `velum validate`. Each measurement is judged against its reference (an exact solution or a
+// published table, validation/<case>/reference.csv) as `velum validate` judges it.
 #include "test_common.hpp"
-#include "velum/sim/validation_quick.hpp"
+#include "velum/sim/validation.hpp"
+#include "velum/sim/validation_checker.hpp"
+#include "velum/sim/validation_data.hpp"
 
-#include <limits>
+#include <algorithm>
 
 using namespace velum::fluid;
 using velum::fluid::testing::expect_all_pass;
 
+namespace {
+std::vector<velum::ValidationRow> judged(const std::string& name,
+                                         const std::vector<velum::Measurement>& m) {
+  const auto table = velum::sim::validation_case_dir(name) / "reference.csv";
+  return velum::sim::judge(
+      name, m, velum::sim::read_reference_csv(table, velum::sim::TableKinds::all), table.string());
+}
+} // namespace
+
 TEST(FluidValidationQuick, TaylorGreen2D) {
-  expect_all_pass(validation::taylor_green_2d(true));
+  expect_all_pass(judged("taylor-green-2d", validation::taylor_green_2d(true)));
 }
 TEST(FluidValidationQuick, Beltrami3D) {
-  expect_all_pass(validation::taylor_green_3d(true));
+  expect_all_pass(judged("taylor-green-3d", validation::taylor_green_3d(true)));
 }
 TEST(FluidValidationQuick, Poiseuille) {
-  expect_all_pass(validation::poiseuille(true));
+  expect_all_pass(judged("poiseuille", validation::poiseuille(true)));
 }
 TEST(FluidValidationQuick, FreeStream) {
-  expect_all_pass(validation::free_stream(true));
+  expect_all_pass(judged("free-stream", validation::free_stream(true)));
 }
 
 TEST(FluidValidationQuick, LidDrivenCavityRe100Coarse) {
-  // 32^2 instead of 128^2. Tolerance 2% of the lid speed: the 1% budget of the full case plus 1%
-  // for the coarse grid (the 32^2 and 128^2 centreline profiles differ by <= 0.58%, see
-  // validation/lid-driven-cavity/README.md). Measured: 0.20% (u), 0.84% (v).
-  expect_all_pass(validation::lid_driven_cavity(100.0, 32, 0.02));
+  // 32^2 instead of 128^2. The deviations from Ghia within 2% of the lid speed: the 1% budget of
+  // the full case plus 1% for the coarse grid (the 32^2 and 128^2 centreline profiles differ by
+  // <= 0.58%, see validation/lid-driven-cavity/README.md). Measured: 0.20% (u), 0.84% (v). The
+  // steady state and the divergence are held to their references.
+  const auto m = validation::lid_driven_cavity(100.0, 32);
+  int deviations = 0;
+  for (const auto& x : m)
+    if (x.quantity.rfind("max|u - u_Ghia|", 0) == 0 ||
+        x.quantity.rfind("max|v - v_Ghia|", 0) == 0) {
+      ++deviations;
+      EXPECT_LE(x.value, 0.02) << x.quantity;
+    }
+  EXPECT_EQ(deviations, 2);
+  expect_all_pass(judged("lid-driven-cavity", m));
 }
 
 TEST(FluidValidationQuick, LidDrivenCavityMatchesItsRecordedQuickValues) {
   // What `velum validate --quick` checks: the deviations reported, compared with their record.
-  auto rows = validation::run_case("lid-driven-cavity", true);
-  velum::sim::compare_with_recorded(rows, "lid-driven-cavity");
-  for (const auto& r : rows)
-    EXPECT_NE(velum::verdict(r), velum::Verdict::fail) << validation::format_rows({r});
+  const auto& cases = velum::sim::validation_cases();
+  const auto it = std::find_if(cases.begin(), cases.end(),
+                               [](const auto& c) { return c.name == "lid-driven-cavity"; });
+  ASSERT_NE(it, cases.end());
+  for (const auto& r : velum::sim::run_validation_case(*it, true))
+    EXPECT_NE(velum::verdict(r), velum::Verdict::fail) << velum::format_rows({r});
 }
 
 TEST(FluidValidation, UnknownCaseSuggestsTheClosestName) {
