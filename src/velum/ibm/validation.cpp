@@ -19,20 +19,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// A checked absolute row (the full variants: the published band's centre ± its half-width).
-ValidationRow row(const std::string& case_name, const std::string& quantity, double reference,
-                  const std::string& source, double value, double tolerance) {
-  return check_within(case_name, quantity, reference, source, value, tolerance, false);
-}
-
-// The quick variants' comparisons with the literature: reported (coarse grids and small boxes
-// are far from the published values); `velum validate --quick` checks them against their
-// recorded values.
-ValidationRow coarse(const std::string& case_name, const std::string& quantity, double reference,
-                     const std::string& source, double value) {
-  return report_row(case_name, quantity, reference, source, value, false);
-}
-
 // Inflow at x−, outflow at x+, slip or periodic on the other faces; D = 1, U = 1.
 template <int Dim>
 fluid::GridSpec<Dim> stream_grid(int d_over_h, double upstream, double downstream,
@@ -393,11 +379,12 @@ OscillatingResult oscillating_run(const OscillatingParams& p) {
 
 // ------------------------------------------------------------------------------ the checks
 //
-// Full variants compare with the published spread (validation/<case>/SOURCE.md): reference =
-// centre of the band, tolerance = its half-width. Quick variants are coarse runs (D/h = 8-10,
-// small boxes) whose literature comparisons are reported; `velum validate --quick` compares each
-// with its recorded value (validation/<case>/quick-reference.csv). Bounds (steadiness, the
-// no-slip goal) are checked in both.
+// Full variants compare with the published spread, quick variants are coarse runs (D/h = 8-10,
+// small boxes): the references, the kinds of check and the tolerances of both are
+// validation/<case>/reference.csv (full: the centre of the band ± its half-width; quick:
+// reported, and `velum validate --quick` compares each with its recorded value,
+// validation/<case>/quick-reference.csv). Bounds (steadiness, the no-slip goal) are checked in
+// both.
 
 namespace {
 // The forcing of the full checks (SOURCE.md studies): converged multi-direct forcing (8 passes,
@@ -407,12 +394,6 @@ void full_forcing(ForcingParams& f, double& retraction) {
   f.mdf_relaxation = 1.8;
   retraction = 0.3;
 }
-const char* kRe40Spread = "published spread Cd 1.50-1.60 (Wu & Shu 2009 SEC; others RECALL)";
-const char* kRe40Lw = "published spread Lw/D 2.21-2.35 (computations; SEC)";
-const char* kRe100Cd = "published spread Cd 1.33-1.45 (Wu & Shu 2009 SEC; others RECALL)";
-const char* kRe100Cl = "published spread Cl 0.30-0.35 (Wu & Shu 2009 SEC; IB codes RECALL)";
-const char* kRe100St = "St 0.160-0.170 (Williamson fit CALC/RECALL, 1989 data DATA)";
-const char* kNoSlipGoal = "no-slip goal 1e-3 U (method.md (I.10))";
 } // namespace
 
 namespace {
@@ -422,7 +403,7 @@ namespace {
 // surface: the slip left is the MDF convergence error in the slow modes of I S (method.md
 // (I.10)), which denser or retracted markers make slower (SOURCE.md table).
 // `single`: the single-pass slip of the same set-up when the caller has run it (quick), else -1.
-std::vector<ValidationRow> no_slip_rows(bool quick, double single) {
+std::vector<Measurement> no_slip_measurements(bool quick, double single) {
   CylinderParams p;
   p.re = 40.0;
   p.d_over_h = quick ? 10 : 20;
@@ -435,17 +416,14 @@ std::vector<ValidationRow> no_slip_rows(bool quick, double single) {
   p.forcing.mdf_iterations = 8;
   p.forcing.mdf_relaxation = 1.8;
   const double mdf = cylinder_run(p).slip;
-  const std::string c = "cylinder-re40";
   const std::string tag = fmt::format(" (D/h = {}, ds = h)", p.d_over_h);
   // D/h = 10: 9.8e-2 (single pass) / 7.8e-4 (MDF 8); D/h = 20: MDF 8 7.7e-4 (SOURCE.md).
-  return {
-      report_row(c, "no-slip max|U - I u|/U, single pass" + tag, 0.0,
-                 "Uhlmann single pass: O(dt) slip (method.md (I.16))", single, false),
-      check_at_most(c, "no-slip max|U - I u|/U, MDF 8, omega 1.8" + tag, 1e-3, kNoSlipGoal, mdf)};
+  return {measured("no-slip max|U - I u|/U, single pass" + tag, single),
+          measured("no-slip max|U - I u|/U, MDF 8, omega 1.8" + tag, mdf)};
 }
 } // namespace
 
-std::vector<ValidationRow> cylinder_re40(bool quick) {
+std::vector<Measurement> cylinder_re40(bool quick) {
   CylinderParams p;
   p.re = 40.0;
   if (quick) { // blockage D/2H = 1/12; the set-up of the no-slip check's single pass
@@ -467,32 +445,24 @@ std::vector<ValidationRow> cylinder_re40(bool quick) {
   }
   const CylinderResult r = cylinder_run(p);
   const std::string tag = fmt::format(" (D/h = {})", p.d_over_h);
-  const std::string c = "cylinder-re40";
-  std::vector<ValidationRow> rows;
-  if (quick) { // Cd 1.870, Lw 2.498, drift 1.8e-3 (Δs = h; 1.872, 2.507 at 0.9 h)
-    rows.push_back(coarse(c, "Cd" + tag, 1.565, "Wu & Shu 2009", r.cd_mean));
-    rows.push_back(coarse(c, "Lw/D" + tag, 2.31, "Wu & Shu 2009", r.wake_length));
-    rows.push_back(
-        check_at_most(c, "steadiness |Cd(T) - Cd(T-5)|", 5e-3, "steady state", r.cd_drift));
-  } else {
-    rows.push_back(row(c, "Cd" + tag, 1.55, kRe40Spread, r.cd_mean, 0.05));
-    rows.push_back(row(c, "Lw/D" + tag, 2.28, kRe40Lw, r.wake_length, 0.07));
-    rows.push_back(
-        check_at_most(c, "steadiness |Cd(T) - Cd(T-5)|", 2e-3, "steady state", r.cd_drift));
-    // Retracted markers (0.3 h, Δs ≈ 0.9 h) converge slowest: 1.2e-3 at D/h = 20 even with
-    // MDF 16 (SOURCE.md); checked against the same goal.
-    rows.push_back(check_at_most(c, "no-slip max|U - I u|/U, this run (retracted, MDF 8)", 1e-3,
-                                 kNoSlipGoal, r.slip));
-  }
-  for (auto& nr : no_slip_rows(quick, quick ? r.slip : -1.0)) rows.push_back(std::move(nr));
-  return rows;
+  // Quick: Cd 1.870, Lw 2.498, drift 1.8e-3 (Δs = h; 1.872, 2.507 at 0.9 h). The steadiness
+  // bound is tighter in the full run than in the quick one, so the quick row names its grid.
+  const std::string steadiness = "steadiness |Cd(T) - Cd(T-5)|";
+  std::vector<Measurement> m = {measured("Cd" + tag, r.cd_mean),
+                                measured("Lw/D" + tag, r.wake_length),
+                                measured(quick ? steadiness + tag : steadiness, r.cd_drift)};
+  // Retracted markers (0.3 h, Δs ≈ 0.9 h) converge slowest: 1.2e-3 at D/h = 20 even with
+  // MDF 16 (SOURCE.md); checked against the same goal.
+  if (!quick) m.push_back(measured("no-slip max|U - I u|/U, this run (retracted, MDF 8)", r.slip));
+  for (auto& ns : no_slip_measurements(quick, quick ? r.slip : -1.0)) m.push_back(std::move(ns));
+  return m;
 }
 
-std::vector<ValidationRow> cylinder_re100(bool quick) {
+std::vector<Measurement> cylinder_re100(bool quick) {
   CylinderParams p;
   p.re = 100.0;
   p.perturbation = 0.5;
-  if (quick) {
+  if (quick) { // mean Cd 1.607, Cl amplitude 0.300, St 0.1685
     p.d_over_h = 10;
     p.upstream = 6.0;
     p.downstream = 14.0;
@@ -513,21 +483,11 @@ std::vector<ValidationRow> cylinder_re100(bool quick) {
   }
   const CylinderResult r = cylinder_run(p);
   const std::string tag = fmt::format(" (D/h = {})", p.d_over_h);
-  const std::string c = "cylinder-re100";
-  std::vector<ValidationRow> rows;
-  if (quick) { // 1.607, 0.300, 0.1685
-    rows.push_back(coarse(c, "mean Cd" + tag, 1.364, "Wu & Shu 2009", r.cd_mean));
-    rows.push_back(coarse(c, "Cl amplitude" + tag, 0.344, "Wu & Shu 2009", r.cl_amplitude));
-    rows.push_back(coarse(c, "St" + tag, 0.164, "Williamson 1989", r.strouhal));
-  } else {
-    rows.push_back(row(c, "mean Cd" + tag, 1.39, kRe100Cd, r.cd_mean, 0.06));
-    rows.push_back(row(c, "Cl amplitude" + tag, 0.325, kRe100Cl, r.cl_amplitude, 0.025));
-    rows.push_back(row(c, "St" + tag, 0.165, kRe100St, r.strouhal, 0.005));
-  }
-  return rows;
+  return {measured("mean Cd" + tag, r.cd_mean), measured("Cl amplitude" + tag, r.cl_amplitude),
+          measured("St" + tag, r.strouhal)};
 }
 
-std::vector<ValidationRow> sphere_re100(bool quick) {
+std::vector<Measurement> sphere_re100(bool quick) {
   SphereParams p;
   if (quick) { // Cd 1.416 (blockage 4.9 %, 2 D upstream)
     p.d_over_h = 8;
@@ -545,14 +505,10 @@ std::vector<ValidationRow> sphere_re100(bool quick) {
     p.forcing.mdf_relaxation = 1.0; // 3D markers at sqrt(A) < h: λ_max of I S can exceed 1
   }
   const SphereResult r = sphere_run(p);
-  const std::string c = "sphere-re100";
-  const std::string src = "Clift, Grace & Weber 1978 correlation 1.087 (CALC + SEC)";
-  const std::string q = fmt::format("Cd (D/h = {})", p.d_over_h);
-  if (quick) return {coarse(c, q, 1.087, src, r.cd_final)};
-  return {row(c, q, 1.087, src, r.cd_final, 0.05 * 1.087)};
+  return {measured(fmt::format("Cd (D/h = {})", p.d_over_h), r.cd_final)};
 }
 
-std::vector<ValidationRow> oscillating_cylinder(bool quick) {
+std::vector<Measurement> oscillating_cylinder(bool quick) {
   OscillatingParams p;
   if (quick) { // C_d 3.27, C_i 1.86
     p.d_over_h = 10;
@@ -565,13 +521,8 @@ std::vector<ValidationRow> oscillating_cylinder(bool quick) {
     full_forcing(p.forcing, p.retraction);
   }
   const OscillatingResult r = oscillating_run(p);
-  const std::string c = "oscillating-cylinder";
-  const std::string src = "Duetsch et al. 1998 JFM 360, Morison fit (RECALL, unverified)";
-  const std::string qd = fmt::format("Morison C_d (D/h = {})", p.d_over_h);
-  const std::string qi = fmt::format("Morison C_i (D/h = {})", p.d_over_h);
-  if (quick)
-    return {coarse(c, qd, 2.09, src, r.morison_cd), coarse(c, qi, 1.45, src, r.morison_ci)};
-  return {row(c, qd, 2.09, src, r.morison_cd, 0.21), row(c, qi, 1.45, src, r.morison_ci, 0.15)};
+  return {measured(fmt::format("Morison C_d (D/h = {})", p.d_over_h), r.morison_cd),
+          measured(fmt::format("Morison C_i (D/h = {})", p.d_over_h), r.morison_ci)};
 }
 
 } // namespace velum::ibm

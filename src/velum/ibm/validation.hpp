@@ -10,12 +10,6 @@
 
 namespace velum::ibm {
 
-/// One compared quantity (core/validation_row.hpp).
-using ValidationRow = velum::ValidationRow;
-
-/// Prints rows as an aligned table.
-using velum::format_rows;
-
 /// Flow past a fixed circular cylinder (D = 1 at the origin) in a box [−upstream, downstream] ×
 /// [−half_width, half_width]: uniform inflow at x−, convective outflow at x+, slip (or periodic)
 /// sides; impulsive start from u = U everywhere.
@@ -111,12 +105,13 @@ struct OscillatingResult {
 
 OscillatingResult oscillating_run(const OscillatingParams& p);
 
-/// Checks (validation/<case>/SOURCE.md). Full: the published band; quick: a coarse variant in
-/// seconds whose literature comparisons are reported (`velum validate --quick` compares them
-/// with their recorded values) and whose bounds are checked.
-std::vector<ValidationRow> cylinder_re40(bool quick);
-std::vector<ValidationRow> cylinder_re100(bool quick);
-std::vector<ValidationRow> sphere_re100(bool quick);
-std::vector<ValidationRow> oscillating_cylinder(bool quick);
+/// The measurements of each case (validation/<case>/SOURCE.md), judged against
+/// validation/<case>/reference.csv by `velum validate`. Full: at the published band's
+/// resolution; quick: a coarse variant in seconds (its literature comparisons are reported and
+/// `velum validate --quick` compares them with their recorded values; its bounds are checked).
+std::vector<Measurement> cylinder_re40(bool quick);
+std::vector<Measurement> cylinder_re100(bool quick);
+std::vector<Measurement> sphere_re100(bool quick);
+std::vector<Measurement> oscillating_cylinder(bool quick);
 
 } // namespace velum::ibm

@@ -9,22 +9,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <vector>
 
 namespace velum::sim {
 
 namespace {
 const char* kName = "capsule-shear";
-
-ValidationRow capsule_row(std::string quantity, double ref, std::string source, double value,
-                          double tol, bool relative, std::string note) {
-  return make_row(kName, std::move(quantity), ref, std::move(source), value, tol, relative,
-                  std::move(note));
-}
 } // namespace
 
-std::vector<ValidationRow> validate_capsule_shear(bool quick) {
+std::vector<Measurement> validate_capsule_shear(bool quick) {
   const int per_a = quick ? 8 : 16; // a/h; the box is 8a wide
   std::vector<std::string> overrides = {kFixedPlans[0], kFixedPlans[1], "run.output_interval=100",
                                         "fluid.output_interval=100"};
@@ -58,7 +51,8 @@ std::vector<ValidationRow> validate_capsule_shear(bool quick) {
   const double Eh = springs.get<double>("E") * springs.get<double>("h");
   const double Ca = mu * shear_rate * a / (3.0 * Eh / 8.0);
   const double nu_s = 1.0 / 3.0;
-  const double theory = 1.25 * (2.0 + nu_s) / (1.0 + nu_s); // 35/16
+  // 35/16, the reference of the D/Ca rows in reference.csv; here for the log.
+  const double theory = 1.25 * (2.0 + nu_s) / (1.0 + nu_s);
   // The lattice's Poisson ratio is 1/3 only with Van Gelder's ν = 0 (structure.md (S.3)).
   VELUM_CHECK(springs.get<double>("nu") == 0.0, "{}: the theory row assumes springs with nu = 0",
               kName);
@@ -72,22 +66,10 @@ std::vector<ValidationRow> validate_capsule_shear(bool quick) {
   logger("sim")->info("capsule-shear a/h = {}: D = {:.5f}, D/Ca = {:.4f} (theory {:.4f}), "
                       "inclination {:.3f}°, spin {:.5f} (γ̇/2 = {:.3f}), ΔV/V = {:.2e}",
                       per_a, D, D / Ca, theory, incl, spin, 0.5 * shear_rate, dV);
-  const std::string src = "Barthès-Biesel & Rallison 1981, D = (5/4)(2+ν_s)/(1+ν_s) Ca, ν_s = "
-                          "1/3 (formula CALC, attribution RECALL; SOURCE.md)";
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<ValidationRow> rows;
-  rows.push_back(capsule_row("Taylor deformation per capillary number D/Ca" + tag, theory, src,
-                             D / Ca, quick ? 0.05 : 0.03, true, note));
-  rows.push_back(capsule_row("inclination of the long axis [deg]" + tag, 45.0,
-                             "small-deformation limit 45° (O(Ca) below it)", incl, inf, false,
-                             note));
-  rows.push_back(capsule_row("tank-treading spin / (γ̇/2)" + tag, 1.0,
-                             "a sphere in simple shear turns at γ̇/2", -spin / (0.5 * shear_rate),
-                             inf, true, note));
-  rows.push_back(check_at_most(kName, "enclosed volume change |ΔV/V|" + tag, 1e-3,
-                               "incompressible interior (volume term kV = 1000)", std::abs(dV),
-                               note));
-  return rows;
+  return {measured("Taylor deformation per capillary number D/Ca" + tag, D / Ca, note),
+          measured("inclination of the long axis [deg]" + tag, incl, note),
+          measured("tank-treading spin / (γ̇/2)" + tag, -spin / (0.5 * shear_rate), note),
+          measured("enclosed volume change |ΔV/V|" + tag, std::abs(dV), note)};
 }
 
 } // namespace velum::sim

@@ -10,6 +10,6 @@ namespace velum::sim {
 /// with the spring lattice's ν_s = 1/3 (validation/capsule-shear/SOURCE.md), the inclination,
 /// the tank-treading spin and the enclosed volume. Full: a/h = 16 (icosphere level 4); quick:
 /// a/h = 8 (level 3), to t = 12.
-std::vector<ValidationRow> validate_capsule_shear(bool quick);
+std::vector<Measurement> validate_capsule_shear(bool quick);
 
 } // namespace velum::sim

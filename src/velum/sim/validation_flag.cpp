@@ -22,11 +22,9 @@ std::string run_note(const FlagRun& r) {
                      r.per_L, r.beta, r.n_periods, r.t_begin, r.t_end, r.steps, r.wall_seconds);
 }
 
-// A relative check at `tol` (+inf: reported) with the run's details in the note.
-ValidationRow flag_row(std::string quantity, double ref, std::string source, const FlagRun& r,
-                       double value, double tol) {
-  return make_row(kName, std::move(quantity), ref, std::move(source), value, tol, true,
-                  run_note(r));
+// A measurement with the run's details in its note.
+Measurement flag_measured(std::string quantity, const FlagRun& r, double value) {
+  return measured(std::move(quantity), value, run_note(r));
 }
 } // namespace
 
@@ -80,23 +78,21 @@ FlagRun run_flag(int per_L, double beta, double t_end, double t_start,
   return r;
 }
 
-std::vector<ValidationRow> validate_flag_huang_sung2010(bool quick) {
+std::vector<Measurement> validate_flag_huang_sung2010(bool quick) {
   const auto tmp = std::filesystem::temp_directory_path();
   auto dir = [&](int n, double beta) {
     return tmp / fmt::format("velum_validate_flag_{}_{:g}", n, beta);
   };
-  const double inf = std::numeric_limits<double>::infinity();
-  const std::string src = "Huang & Sung 2010 JFM 653 (digitized fig., shared/reference-data; "
-                          "SOURCE.md: DIG)";
-  const std::string cd_src = "\"Lee et al.\" curve (digitized, attribution unverified; SOURCE.md)";
-  std::vector<ValidationRow> rows;
+  std::vector<Measurement> m;
+  auto shape = [&](const FlagRun& r, const std::string& tag) {
+    m.push_back(flag_measured("trailing-edge peak-to-peak A/L" + tag, r, r.peak_to_peak));
+    m.push_back(flag_measured("Strouhal number fL/U" + tag, r, r.strouhal));
+  };
   // The self-intersection goal: no intersecting pair in any sampled state.
-  auto contact_rows = [&](const FlagRun& r, const std::string& tag) {
-    rows.push_back(check_at_most(kName, "intersecting triangle pairs (all samples)" + tag, 0.0,
-                                 "no self-intersection", static_cast<double>(r.intersections),
-                                 run_note(r)));
-    rows.push_back(report_row(kName, "min gap between parts >= 0.1 L apart at rest" + tag, 0.1,
-                              "flat sheet: 0.1", r.min_gap, false, run_note(r)));
+  auto contact = [&](const FlagRun& r, const std::string& tag) {
+    m.push_back(flag_measured("intersecting triangle pairs (all samples)" + tag, r,
+                              static_cast<double>(r.intersections)));
+    m.push_back(flag_measured("min gap between parts >= 0.1 L apart at rest" + tag, r, r.min_gap));
   };
   if (quick) {
     // L/h = 12 (12 x 12 plate cells), one period: a coarse regression check of the 3D coupling.
@@ -106,11 +102,9 @@ std::vector<ValidationRow> validate_flag_huang_sung2010(bool quick) {
     // from t = 2.5 to 10.5), so that grid cannot serve.
     const FlagRun r = run_flag(12, 1e-4, 10.0, 3.0, dir(12, 1e-4));
     const std::string tag = " (L/h = 12, quick)";
-    rows.push_back(
-        flag_row("trailing-edge peak-to-peak A/L" + tag, 0.75, src, r, r.peak_to_peak, inf));
-    rows.push_back(flag_row("Strouhal number fL/U" + tag, 0.263, src, r, r.strouhal, inf));
-    contact_rows(r, tag);
-    return rows;
+    shape(r, tag);
+    contact(r, tag);
+    return m;
   }
   // The goal: L/h = 32, 5 % on A/L and St, to t = 20:
   // the whole periods after t = 7 (three), past the release swing, whose first period is longer
@@ -119,11 +113,9 @@ std::vector<ValidationRow> validate_flag_huang_sung2010(bool quick) {
   {
     const FlagRun r = run_flag(32, 1e-4, 20.0, t_settled, dir(32, 1e-4));
     const std::string tag = " (L/h = 32)";
-    rows.push_back(
-        flag_row("trailing-edge peak-to-peak A/L" + tag, 0.75, src, r, r.peak_to_peak, 0.05));
-    rows.push_back(flag_row("Strouhal number fL/U" + tag, 0.263, src, r, r.strouhal, 0.05));
-    rows.push_back(flag_row("mean Cd = F_x/(ρU²L²/2)" + tag, 0.555, cd_src, r, r.cd, inf));
-    contact_rows(r, tag);
+    shape(r, tag);
+    m.push_back(flag_measured("mean Cd = F_x/(ρU²L²/2)" + tag, r, r.cd));
+    contact(r, tag);
     // Huang & Sung's own forcing law (the feedback law of Huang, Shin & Sung 2007 eq. 11;
     // docs/method/ibm.md (I.18)) in place of direct forcing. Their gains were not found: α_H =
     // 100, β_H = 0.25 in their units, × M L/h = 32 per unit mass here; λΔt(αΔt + 2β) = 0.10–0.18
@@ -137,23 +129,17 @@ std::vector<ValidationRow> validate_flag_huang_sung2010(bool quick) {
                                 fmt::format("fluid.ibm.feedback_alpha={}", 100.0 * per_mass),
                                 fmt::format("fluid.ibm.feedback_beta={}", 0.25 * per_mass)});
     const std::string ftag = " (L/h = 32, Huang's feedback law α_H = 100, β_H = 0.25)";
-    rows.push_back(
-        flag_row("trailing-edge peak-to-peak A/L" + ftag, 0.75, src, f, f.peak_to_peak, 0.05));
-    rows.push_back(flag_row("Strouhal number fL/U" + ftag, 0.263, src, f, f.strouhal, 0.05));
-    contact_rows(f, ftag);
+    shape(f, ftag);
+    contact(f, ftag);
   }
-  // The β trend at L/h = 16: only β = 1e-4 has a published curve; the others are reported.
+  // The β trend at L/h = 16: only β = 1e-4 has a published curve; all are reported.
   for (double beta : {1e-4, 1e-3, 1e-2}) {
     const FlagRun r = run_flag(16, beta, 20.0, t_settled, dir(16, beta));
     const std::string tag = fmt::format(" (L/h = 16, β = {:g})", beta);
-    const bool ref = beta == 1e-4;
-    rows.push_back(flag_row("trailing-edge peak-to-peak A/L" + tag, 0.75,
-                            ref ? src : "β trend: reported", r, r.peak_to_peak, inf));
-    rows.push_back(flag_row("Strouhal number fL/U" + tag, 0.263, ref ? src : "β trend: reported", r,
-                            r.strouhal, inf));
-    contact_rows(r, tag);
+    shape(r, tag);
+    contact(r, tag);
   }
-  return rows;
+  return m;
 }
 
 } // namespace velum::sim

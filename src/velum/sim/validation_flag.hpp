@@ -33,6 +33,6 @@ FlagRun run_flag(int per_L, double beta, double t_end, double t_start,
 /// digitized Huang & Sung (2010) curve (5 %), no self-intersection, the β trend
 /// (validation/flag-huang-sung2010/SOURCE.md). Full: L/h = 32 for β = 1e-4, and β ∈ {1e-4,
 /// 1e-3, 1e-2} at L/h = 16; quick: L/h = 12, one period (a coarse regression check).
-std::vector<ValidationRow> validate_flag_huang_sung2010(bool quick);
+std::vector<Measurement> validate_flag_huang_sung2010(bool quick);
 
 } // namespace velum::sim

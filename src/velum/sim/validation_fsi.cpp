@@ -18,14 +18,6 @@
 namespace velum::sim {
 
 namespace {
-
-ValidationRow row(std::string quantity, double ref, std::string source, double value, double tol,
-                  std::string case_name = "filament-huang2007") {
-  return make_row(std::move(case_name), std::move(quantity), ref, std::move(source), value, tol);
-}
-} // namespace
-
-namespace {
 // One run of validation/filament-huang2007 at L/h = per_L (cells, nodes with Δs = h, and
 // dt = dt_factor·h scale together), analysed over the whole flapping periods after t_start.
 struct FilamentRun {
@@ -104,25 +96,21 @@ FilamentRun run_filament(int per_L, double dt_factor, int substeps, double t_end
   return r;
 }
 
-// A relative change between two runs, changed / base − 1, checked against 0 within `tol`.
-ValidationRow change_row(const std::string& quantity, double base, double changed, double tol,
-                         const std::string& source = "result unchanged within 1 %") {
-  return check_within("filament-huang2007", quantity, 0.0, source, changed / base - 1.0, tol,
-                      false);
+// A relative change between two runs, changed / base − 1 (checked against 0).
+Measurement change(const std::string& quantity, double base, double changed) {
+  return measured(quantity, changed / base - 1.0);
 }
 } // namespace
 
-std::vector<ValidationRow> validate_filament_huang2007(bool quick) {
+std::vector<Measurement> validate_filament_huang2007(bool quick) {
   // L/h = 64 (full) or 32 (quick), dt = h/4 (CFL ≈ 0.4). The amplitude overshoots and relaxes
   // for t ≈ 25–60 (SOURCE.md, "limit cycle"), so the full check measures after t = 60; the
-  // quick run stops in the overshoot: its rows are reported (`velum validate --quick` compares
-  // them with their recorded values) and the power balance checked.
+  // quick run stops in the overshoot: its comparisons are reported (`velum validate --quick`
+  // compares them with their recorded values) and the power balance checked.
   const int per_L = quick ? 32 : 64;
   const double t_end = quick ? 22.0 : 100.0, t_start = quick ? 12.0 : 60.0;
   const FilamentRun r = run_filament(per_L, 0.25, 0, t_end, t_start);
-  const std::string src = "Huang, Shin & Sung 2007 (digitized fig., shared/reference-data)";
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<ValidationRow> rows;
+  std::vector<Measurement> m;
   const std::string tag = fmt::format(" (L/h = {})", per_L);
   // The amplitude's reference is the converged value of this case, 0.400–0.407 L (Velum at
   // L/h = 64 and 128), which an independent finite-difference code (cosine-transform pressure
@@ -132,55 +120,39 @@ std::vector<ValidationRow> validate_filament_huang2007(bool quick) {
   // curve and the second curve are
   // reported beside it: both this code and the independent one flap 21–23 % wider than Huang,
   // as does pyIBM's reproduction (SOURCE.md).
-  const std::string converged = "independent FD code, L/h = 64 (0.407); Velum converged "
-                                "0.400-0.407 (SOURCE.md)";
-  const double amp_ref = 0.407, amp_tol = 0.02;
-  rows.push_back(row("trailing-edge half-amplitude y/L" + tag, amp_ref, converged, r.y.amplitude,
-                     quick ? inf : amp_tol));
-  const std::string why = "; reported: converged codes give 0.400-0.407 (SOURCE.md)";
-  rows.push_back(report_row("filament-huang2007", "trailing-edge half-amplitude y/L vs Huang" + tag,
-                            0.33, src + why, r.y.amplitude));
-  rows.push_back(report_row(
-      "filament-huang2007", "trailing-edge half-amplitude y/L vs the second curve" + tag, 0.37,
-      "Pinelli.txt (probably Favier, Revell & Pinelli 2014; digitized)" + why, r.y.amplitude));
-  rows.push_back(row("Strouhal number fL/U" + tag, 0.31, src, r.st, quick ? inf : 0.03));
+  m.push_back(measured("trailing-edge half-amplitude y/L" + tag, r.y.amplitude));
+  m.push_back(measured("trailing-edge half-amplitude y/L vs Huang" + tag, r.y.amplitude));
+  m.push_back(
+      measured("trailing-edge half-amplitude y/L vs the second curve" + tag, r.y.amplitude));
+  m.push_back(measured("Strouhal number fL/U" + tag, r.st));
   // Not a literature value: the fluid's work must equal the membrane's energy change; the
   // mismatch relative to the swing.
-  rows.push_back(check_at_most("filament-huang2007",
-                               "power balance max|ΔW − ΔE| / energy swing, last period" + tag, 0.01,
-                               "energy conservation (work of the fluid = Δ(kinetic + potential))",
-                               r.balance / std::max(r.swing, 1e-300)));
+  m.push_back(measured("power balance max|ΔW − ΔE| / energy swing, last period" + tag,
+                       r.balance / std::max(r.swing, 1e-300)));
   // The no-slip residual after the step (slip probe), which sets the amplitude (SOURCE.md,
   // "no-slip enforcement"): the references' methods leak more.
-  rows.push_back(report_row("filament-huang2007",
-                            "no-slip residual RMS |u(X) − U|/U at the markers" + tag, 0.0,
-                            "0 = exact no-slip; the amplitude grows as it falls", r.slip, false));
+  m.push_back(measured("no-slip residual RMS |u(X) − U|/U at the markers" + tag, r.slip));
   // The drag is not explained: de Tullio & Pascazio 0.65, the independent code 0.60, Velum 0.74.
-  rows.push_back(row("mean drag coefficient" + tag, 0.65,
-                     "de Tullio & Pascazio 2016 (digitized fig., shared/reference-data)", r.cd,
-                     quick ? inf : 0.05));
+  m.push_back(measured("mean drag coefficient" + tag, r.cd));
   if (!quick) {
     // The lift: de Tullio & Pascazio's curve spans t = 20–26, inside our overshoot (the quick
     // run stops at t = 22), so it is checked in that window and on the limit cycle.
-    const std::string cl_src = "de Tullio & Pascazio 2016 (digitized fig., ±1.61 over t = 20–26)";
     VELUM_CHECK(r.cl_window >= 0.0, "filament-huang2007: the run ended before t = {}",
                 kClWindow[1]);
-    rows.push_back(
-        row("lift coefficient half-amplitude, t = 20–26" + tag, 1.61, cl_src, r.cl_window, 0.05));
-    rows.push_back(
-        row("lift coefficient half-amplitude, limit cycle" + tag, 1.61, cl_src, r.cl, 0.05));
+    m.push_back(measured("lift coefficient half-amplitude, t = 20–26" + tag, r.cl_window));
+    m.push_back(measured("lift coefficient half-amplitude, limit cycle" + tag, r.cl));
     // The coupled result within 1 % when the fluid dt is halved or the structure sub-steps K
     // doubled; at L/h = 32 over the same limit-cycle window.
     const FilamentRun b = run_filament(32, 0.25, 0, t_end, t_start);
     const FilamentRun d = run_filament(32, 0.125, 0, t_end, t_start);
     const FilamentRun k = run_filament(32, 0.25, 2 * b.substeps, t_end, t_start);
-    rows.push_back(change_row("half-amplitude change, fluid dt halved (L/h = 32)", b.y.amplitude,
-                              d.y.amplitude, 0.01));
-    rows.push_back(change_row("St change, fluid dt halved (L/h = 32)", b.st, d.st, 0.01));
-    rows.push_back(
-        change_row(fmt::format("half-amplitude change, K doubled to {} (L/h = 32)", 2 * b.substeps),
-                   b.y.amplitude, k.y.amplitude, 0.01));
-    rows.push_back(change_row("St change, K doubled (L/h = 32)", b.st, k.st, 0.01));
+    m.push_back(
+        change("half-amplitude change, fluid dt halved (L/h = 32)", b.y.amplitude, d.y.amplitude));
+    m.push_back(change("St change, fluid dt halved (L/h = 32)", b.st, d.st));
+    m.push_back(
+        change(fmt::format("half-amplitude change, K doubled to {} (L/h = 32)", 2 * b.substeps),
+               b.y.amplitude, k.y.amplitude));
+    m.push_back(change("St change, K doubled (L/h = 32)", b.st, k.st));
     // Huang's own forcing law (his eq. 11; docs/method/ibm.md (I.18)) in place of converged
     // direct forcing: gains α_H = 10³, β_H = 1 in his units, × 1.5 L/h per unit mass here, at the
     // case's dt (stable by (I.19)). Huang's gains are not published; these leave ≈ 1.3 % slip.
@@ -190,14 +162,14 @@ std::vector<ValidationRow> validate_filament_huang2007(bool quick) {
                                         "fluid.ibm.mdf_iterations=0",
                                         fmt::format("fluid.ibm.feedback_alpha={}", 1e3 * gain),
                                         fmt::format("fluid.ibm.feedback_beta={}", 1.0 * gain)});
-    rows.push_back(
-        row("trailing-edge half-amplitude y/L, Huang's feedback law (α_H = 1e3, β_H = 1)" + tag,
-            amp_ref, converged, f.y.amplitude, amp_tol));
-    rows.push_back(change_row("half-amplitude change, feedback law instead of direct forcing" + tag,
-                              r.y.amplitude, f.y.amplitude, 0.03,
-                              "forcing independence: the same result within 3 %"));
+    m.push_back(measured(
+        "trailing-edge half-amplitude y/L, Huang's feedback law (α_H = 1e3, β_H = 1)" + tag,
+        f.y.amplitude));
+    // Forcing independence: the same result within 3 %.
+    m.push_back(change("half-amplitude change, feedback law instead of direct forcing" + tag,
+                       r.y.amplitude, f.y.amplitude));
   }
-  return rows;
+  return m;
 }
 
 namespace {
@@ -372,13 +344,12 @@ TwoFilamentResult run_two_filaments(double gap, double t_end, double t_start) {
   return r;
 }
 
-std::vector<ValidationRow> validate_two_filaments(bool quick) {
+std::vector<Measurement> validate_two_filaments(bool quick) {
   // Gaps d/L; quick: the one that settles fastest (d = 0.8, out of phase by t ≈ 25).
   const std::vector<double> gaps =
       quick ? std::vector<double>{0.8} : std::vector<double>{0.2, 0.4, 0.8, 1.2};
   const double t_end = quick ? 32.0 : 60.0, t_start = quick ? 27.0 : 40.0;
-  std::vector<ValidationRow> rows;
-  const std::string src = "regime from Velum; published separations not readable (SOURCE.md)";
+  std::vector<Measurement> m;
   for (double d : gaps) {
     const auto r = run_two_filaments(d, t_end, t_start);
     logger("sim")->info("two filaments d/L = {}: phase correlation {:.3f}, half-amplitudes "
@@ -388,44 +359,47 @@ std::vector<ValidationRow> validate_two_filaments(bool quick) {
                         r.min_tail_gap, r.min_distance, r.crossings);
     // Out-of-phase (mirror) flapping: correlation −1. Reported (the paper's separations could
     // not be read); `velum validate --quick` compares the quick d = 0.8 value with its record.
-    rows.push_back(report_row("two-filaments",
-                              fmt::format("trailing-edge phase correlation, d/L = {}", d), -1.0,
-                              src, r.correlation, false));
+    m.push_back(
+        measured(fmt::format("trailing-edge phase correlation, d/L = {}", d), r.correlation));
     // The filaments must never interpenetrate: no crossing edges at any probe sample (the
-    // trailing edges may pass beside each other in y when they are apart in x).
-    ValidationRow g = check_at_least(
-        "two-filaments",
+    // trailing edges may pass beside each other in y when they are apart in x). The bound is
+    // min distance >= 0; touching (0) or a crossing edge makes the row fail.
+    Measurement g = measured(
         fmt::format("min filament distance / L (crossing edges: {}), d/L = {}", r.crossings, d),
-        0.0, "no interpenetration (> 0, no crossing edges)", r.min_distance);
-    g.pass = g.pass && r.min_distance > 0.0 && r.crossings == 0.0;
-    rows.push_back(g);
+        r.min_distance);
+    g.usable = r.min_distance > 0.0 && r.crossings == 0.0;
+    m.push_back(std::move(g));
   }
-  return rows;
+  return m;
 }
 
-std::vector<ValidationRow> validate_stiff_limit(bool quick) {
+std::vector<Measurement> validate_stiff_limit(bool quick) {
   const int per_L = quick ? 16 : 32;
   const double t_end = quick ? 6.0 : 15.0;
-  std::vector<ValidationRow> rows;
+  std::vector<Measurement> m;
   const auto rigid = rigid_plate(config::load_string(case_schema(), stiff_case(per_L, t_end, 1.0),
                                                      "stiff", {kFixedPlans[0], kFixedPlans[1]}));
   auto log = logger("sim");
   log->info("stiff limit L/h = {}: rigid plate Cd {:.5f} Cl {:.5f}", per_L, rigid.cd, rigid.cl);
-  const std::string src = "the same plate as a fixed rigid immersed body (ibm::RigidBody)";
   const std::string tag = fmt::format(" (L/h = {})", per_L);
+  // The reference of each is the rigid plate's run (reference.csv: computed); only the stiffest
+  // is held to 1 %, EI = 1 shows the approach to the limit.
+  auto against_rigid = [&](std::string quantity, double value, double rigid_value) {
+    Measurement x = measured(std::move(quantity), value);
+    x.reference = rigid_value;
+    return x;
+  };
   for (double EI : {1.0, 100.0}) {
     const auto flex = flexible_plate(config::load_string(
         case_schema(), stiff_case(per_L, t_end, EI), "stiff", {kFixedPlans[0], kFixedPlans[1]}));
     log->info("stiff limit L/h = {}: EI = {}: Cd {:.5f} Cl {:.5f}, tip moved {:.2e} L", per_L, EI,
               flex.cd, flex.cl, flex.tip_offset);
-    // Only the stiffest is held to 1 %; EI = 1 shows the approach to the limit.
-    const double tol = EI >= 100.0 ? 0.01 : std::numeric_limits<double>::infinity();
-    rows.push_back(row(fmt::format("drag coefficient, EI = {}{}", EI, tag), rigid.cd, src, flex.cd,
-                       tol, "stiff-limit"));
-    rows.push_back(row(fmt::format("lift coefficient, EI = {}{}", EI, tag), rigid.cl, src, flex.cl,
-                       tol, "stiff-limit"));
+    m.push_back(
+        against_rigid(fmt::format("drag coefficient, EI = {}{}", EI, tag), flex.cd, rigid.cd));
+    m.push_back(
+        against_rigid(fmt::format("lift coefficient, EI = {}{}", EI, tag), flex.cl, rigid.cl));
   }
-  return rows;
+  return m;
 }
 
 } // namespace velum::sim

@@ -9,12 +9,12 @@ namespace velum::sim {
 /// code; Huang's and a second curve reported), Strouhal number and mean drag of the flapping
 /// filament (validation/filament-huang2007/SOURCE.md). Full: L/h = 64; quick: L/h = 32, shorter
 /// (reported rows, compared with their recorded values by `velum validate --quick`).
-std::vector<ValidationRow> validate_filament_huang2007(bool quick);
+std::vector<Measurement> validate_filament_huang2007(bool quick);
 
 /// stiff-limit: a very stiff clamped filament at 20° incidence in a
 /// steady Re = 20 stream has the drag and lift of the same plate as a fixed rigid immersed body
 /// (within 1 %, EI = 100); EI = 1 shows the approach. Full: L/h = 32; quick: L/h = 16.
-std::vector<ValidationRow> validate_stiff_limit(bool quick);
+std::vector<Measurement> validate_stiff_limit(bool quick);
 
 /// One run of validation/two-filaments/case.toml with leading edges at y = ±gap/2.
 struct TwoFilamentResult {
@@ -31,6 +31,6 @@ TwoFilamentResult run_two_filaments(double gap, double t_end, double t_start);
 
 /// two-filaments: the flapping regime (phase correlation of the
 /// trailing edges) at d/L = 0.2, 0.4, 0.8, 1.2 (quick: 0.8, shorter).
-std::vector<ValidationRow> validate_two_filaments(bool quick);
+std::vector<Measurement> validate_two_filaments(bool quick);
 
 } // namespace velum::sim

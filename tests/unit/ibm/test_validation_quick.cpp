@@ -4,36 +4,49 @@
 // small boxes (D/h = 8-10, blockage 1/8-1/12) are far from the published values, which the
 // full variants check; validation/<case>/SOURCE.md lists the measured numbers of both.
 #include "test_common.hpp"
-#include "velum/sim/validation_quick.hpp"
+#include "velum/sim/validation.hpp"
+
+#include <algorithm>
+#include <stdexcept>
 
 using namespace velum::ibm;
 
 namespace {
-void expect_matches_record(std::vector<ValidationRow> rows, const std::string& case_name) {
+// The quick variant of the case as `velum validate --quick` runs it: its measurements judged
+// against validation/<case>/reference.csv, then compared with their recorded values.
+std::vector<velum::ValidationRow> quick_rows(const std::string& case_name) {
+  const auto& cases = velum::sim::validation_cases();
+  const auto it =
+      std::find_if(cases.begin(), cases.end(),
+                   [&](const velum::sim::ValidationCase& c) { return c.name == case_name; });
+  if (it == cases.end()) throw std::runtime_error("no validation case " + case_name);
+  return velum::sim::run_validation_case(*it, true);
+}
+
+void expect_matches_record(const std::vector<velum::ValidationRow>& rows) {
   ASSERT_FALSE(rows.empty());
-  velum::sim::compare_with_recorded(rows, case_name);
   for (const auto& r : rows) EXPECT_NE(velum::verdict(r), velum::Verdict::fail) << r.source;
-  std::cout << format_rows(rows);
+  std::cout << velum::format_rows(rows);
 }
 } // namespace
 
 TEST(ValidationQuick, CylinderRe40) {
-  expect_matches_record(cylinder_re40(true), "cylinder-re40");
+  expect_matches_record(quick_rows("cylinder-re40"));
 }
 
 TEST(ValidationQuick, CylinderRe100) {
-  const auto rows = cylinder_re100(true);
+  const auto rows = quick_rows("cylinder-re100");
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_GT(rows[1].value, 0.2) << "the wake sheds"; // Cl amplitude 0.300
-  expect_matches_record(rows, "cylinder-re100");
+  expect_matches_record(rows);
 }
 
 TEST(ValidationQuick, SphereRe100) {
-  expect_matches_record(sphere_re100(true), "sphere-re100");
+  expect_matches_record(quick_rows("sphere-re100"));
 }
 
 TEST(ValidationQuick, OscillatingCylinder) {
-  expect_matches_record(oscillating_cylinder(true), "oscillating-cylinder");
+  expect_matches_record(quick_rows("oscillating-cylinder"));
 }
 
 TEST(ValidationQuick, OscillatingCylinderNeedsTheInternalFluidTerm) {

@@ -2,13 +2,14 @@
 // number of a nearly spherical capsule in shear within 5 % of the small-deformation theory
 // (validation/capsule-shear/SOURCE.md; the full check, a/h = 16, asks 3 %), the long axis near
 // 45°, the membrane tank-treading near γ̇/2, the enclosed volume held.
+#include "validation_test_util.hpp"
 #include "velum/sim/validation_capsule.hpp"
 #include "velum/sim/validation_quick.hpp"
 
 #include <gtest/gtest.h>
 
 TEST(ValidationCapsuleQuick, DeformationPerCapillaryNumberFollowsSmallDeformationTheory) {
-  auto rows = velum::sim::validate_capsule_shear(true);
+  auto rows = velum::test::judged("capsule-shear", velum::sim::validate_capsule_shear(true));
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& r : rows) {
     RecordProperty(r.quantity, std::to_string(r.value));

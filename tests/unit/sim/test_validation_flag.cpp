@@ -2,13 +2,15 @@
 // flapping and never intersect itself, and each value matches its recorded value
 // (validation/flag-huang-sung2010/quick-reference.csv; the full check is `velum validate
 // flag-huang-sung2010`, L/h = 32, 5 % against Huang & Sung).
+#include "validation_test_util.hpp"
 #include "velum/sim/validation_flag.hpp"
 #include "velum/sim/validation_quick.hpp"
 
 #include <gtest/gtest.h>
 
 TEST(ValidationFlagQuick, FlagFlapsWithoutSelfIntersection) {
-  auto rows = velum::sim::validate_flag_huang_sung2010(true);
+  auto rows =
+      velum::test::judged("flag-huang-sung2010", velum::sim::validate_flag_huang_sung2010(true));
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(velum::verdict(rows[2]), velum::Verdict::pass) << "no self-intersection";
   // St within 20 % of the published 0.263 at this coarse grid (0.223 measured).

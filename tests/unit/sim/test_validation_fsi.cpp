@@ -2,6 +2,7 @@
 // compared with its recorded value (validation/<case>/quick-reference.csv) as `velum validate
 // --quick` does. The full checks are `velum validate filament-huang2007` (L/h = 64) and
 // `velum validate stiff-limit two-filaments`.
+#include "validation_test_util.hpp"
 #include "velum/sim/validation_fsi.hpp"
 #include "velum/sim/validation_quick.hpp"
 
@@ -18,7 +19,8 @@ void expect_matches_record(std::vector<velum::ValidationRow> rows, const std::st
 } // namespace
 
 TEST(ValidationFsiQuick, FilamentFlapsAndMatchesItsRecordedValues) {
-  const auto rows = velum::sim::validate_filament_huang2007(true);
+  const auto rows =
+      velum::test::judged("filament-huang2007", velum::sim::validate_filament_huang2007(true));
   ASSERT_EQ(rows.size(), 7u);
   // The flapping must be real: a half-amplitude of at least 0.2 L by t = 22 (0.416 L measured),
   // near the published Strouhal number 0.31 (0.311 measured).
@@ -35,7 +37,7 @@ TEST(ValidationFsiQuick, FilamentFlapsAndMatchesItsRecordedValues) {
 
 TEST(ValidationFsiQuick, StiffFilamentHasTheForcesOfTheRigidPlate) {
   // Quick: L/h = 16; EI = 100 within 1 % of the rigid body.
-  const auto rows = velum::sim::validate_stiff_limit(true);
+  const auto rows = velum::test::judged("stiff-limit", velum::sim::validate_stiff_limit(true));
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& r : rows) EXPECT_NE(velum::verdict(r), velum::Verdict::fail) << r.quantity;
   EXPECT_LT(rows[2].error, 0.01);
@@ -49,7 +51,7 @@ TEST(ValidationFsiQuick, TwoFilamentsEightTenthsOfALengthApartFlapOutOfPhase) {
   // Velum's own result (validation/two-filaments/SOURCE.md): from an in-phase start, two
   // filaments 0.8 L apart turn out of phase by t ≈ 27 (correlation −0.73 over t = 27–32 with the
   // converged forcing; −0.95 over t = 40–60), without touching.
-  const auto rows = velum::sim::validate_two_filaments(true);
+  const auto rows = velum::test::judged("two-filaments", velum::sim::validate_two_filaments(true));
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_LT(rows[0].value, -0.5);
   EXPECT_EQ(velum::verdict(rows[1]), velum::Verdict::pass) << "no interpenetration";

@@ -1,0 +1,25 @@
+#pragma once
+// Helpers of the validation-case tests (test_validation_{fsi,flag,capsule}.cpp): a case's
+// measurements judged against its reference table, as `velum validate` judges them before a
+// quick run compares its rows with their recorded values (sim/validation_quick.hpp).
+#include "velum/sim/reference_table.hpp"
+#include "velum/sim/validation_checker.hpp"
+#include "velum/sim/validation_data.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+#include <vector>
+
+namespace velum::test {
+
+/// The rows of `measured` against validation/<case_name>/reference.csv.
+inline std::vector<ValidationRow> judged(const std::string& case_name,
+                                         const std::vector<Measurement>& measured) {
+  return sim::judge(case_name, measured,
+                    sim::read_reference_csv(sim::validation_case_dir(case_name) / "reference.csv",
+                                            sim::TableKinds::all),
+                    fmt::format("validation/{}/reference.csv", case_name));
+}
+
+} // namespace velum::test
