@@ -23,7 +23,6 @@
 #include <map>
 #include <sstream>
 #include <sys/file.h>
-#include <type_traits>
 #include <unistd.h>
 
 namespace velum::sim {
@@ -31,15 +30,10 @@ namespace velum::sim {
 const std::vector<ValidationCase>& validation_cases() {
   static const std::vector<ValidationCase> cases = [] {
     std::vector<ValidationCase> v;
-    // A case returns its measurements (velum::Measurement, judged against its reference.csv)
-    // or, until it is converted, its rows (velum::ValidationRow).
+    // A case measured in C++ returns its measurements (velum::Measurement), judged against its
+    // reference.csv.
     auto add = [&](std::string name, std::string doc, auto fn) {
-      ValidationCase c{std::move(name), std::move(doc), {}, {}};
-      if constexpr (std::is_same_v<decltype(fn(true)), std::vector<Measurement>>)
-        c.measure = [fn](bool quick) { return fn(quick); };
-      else
-        c.run = [fn](bool quick) { return fn(quick); };
-      v.push_back(std::move(c));
+      v.push_back({std::move(name), std::move(doc), [fn](bool quick) { return fn(quick); }});
     };
     add("cantilever-tip-load", "damped cantilever, tip load vs the elastica (thesis table 4.1)",
         structure::validate_cantilever_tip_load);
@@ -84,11 +78,9 @@ const std::vector<ValidationCase>& validation_cases() {
       } catch (const Error& e) {
         doc = fmt::format("(validation/{}/validate.toml cannot be read: {})", name, e.what());
       }
-      ValidationCase c{name, std::move(doc), {}, {}};
-      c.measure = [name](bool quick) {
-        return measure_validation_case(validation_case_dir(name), quick);
-      };
-      v.push_back(std::move(c));
+      v.push_back({name, std::move(doc), [name](bool quick) {
+                     return measure_validation_case(validation_case_dir(name), quick);
+                   }});
     };
     add_data("flag-huang-sung2010");
     add_data("capsule-shear");
@@ -98,16 +90,7 @@ const std::vector<ValidationCase>& validation_cases() {
 }
 
 std::vector<ValidationRow> run_validation_case(const ValidationCase& c, bool quick) {
-  std::vector<ValidationRow> rows;
-  if (c.measure) {
-    const auto table = validation_case_dir(c.name) / "reference.csv";
-    VELUM_CHECK(std::filesystem::exists(table), "validation case '{}': {} does not exist", c.name,
-                table.string());
-    rows = judge(c.name, c.measure(quick), read_reference_csv(table, TableKinds::all),
-                 fmt::format("validation/{}/reference.csv", c.name));
-  } else {
-    rows = c.run(quick);
-  }
+  std::vector<ValidationRow> rows = judge_case(c.name, c.measure(quick));
   if (quick) compare_with_recorded(rows, c.name);
   return rows;
 }

@@ -21,11 +21,10 @@ inline constexpr const char* kFixedPlans[2] = {"fluid.fft.rigor=\"estimate\"",
                                                "fluid.fft.wisdom=\"none\""};
 
 /// A case measures its numbers (full or quick variant); run_validation_case judges them against
-/// validation/<name>/reference.csv. `run` is for cases that still build their rows themselves.
+/// validation/<name>/reference.csv.
 struct ValidationCase {
   std::string name;
   std::string description;
-  std::function<std::vector<ValidationRow>(bool quick)> run;
   std::function<std::vector<Measurement>(bool quick)> measure;
 };
 

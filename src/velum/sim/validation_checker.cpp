@@ -1,6 +1,11 @@
 #include "velum/sim/validation_checker.hpp"
 
+#include "velum/core/error.hpp"
+#include "velum/sim/validation_data.hpp"
+
 #include <fmt/format.h>
+
+#include <filesystem>
 
 #include <algorithm>
 #include <cmath>
@@ -66,6 +71,15 @@ std::vector<ValidationRow> judge(const std::string& case_name,
     rows.push_back(std::move(r));
   }
   return rows;
+}
+
+std::vector<ValidationRow> judge_case(const std::string& case_name,
+                                      const std::vector<Measurement>& measured) {
+  const auto table = validation_case_dir(case_name) / "reference.csv";
+  VELUM_CHECK(std::filesystem::exists(table), "validation case '{}': {} does not exist", case_name,
+              table.string());
+  return judge(case_name, measured, read_reference_csv(table, TableKinds::all),
+               fmt::format("validation/{}/reference.csv", case_name));
 }
 
 } // namespace velum::sim

@@ -17,4 +17,10 @@ std::vector<ValidationRow> judge(const std::string& case_name,
                                  const std::vector<Measurement>& measured,
                                  const std::vector<ReferenceLine>& table, const std::string& file);
 
+/// judge() against the case's own table, validation/<case_name>/reference.csv
+/// (sim/validation_data.hpp): what `velum validate` does with a case's measurements before a quick
+/// run compares them with their recorded values. Throws velum::Error when the table does not exist.
+std::vector<ValidationRow> judge_case(const std::string& case_name,
+                                      const std::vector<Measurement>& measured);
+
 } // namespace velum::sim

@@ -14,9 +14,7 @@ using velum::fluid::testing::expect_all_pass;
 namespace {
 std::vector<velum::ValidationRow> judged(const std::string& name,
                                          const std::vector<velum::Measurement>& m) {
-  const auto table = velum::sim::validation_case_dir(name) / "reference.csv";
-  return velum::sim::judge(
-      name, m, velum::sim::read_reference_csv(table, velum::sim::TableKinds::all), table.string());
+  return velum::sim::judge_case(name, m);
 }
 } // namespace
 

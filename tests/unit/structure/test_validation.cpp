@@ -13,8 +13,7 @@ namespace velum::structure {
 namespace {
 
 std::vector<ValidationRow> judged(const std::string& name, const std::vector<Measurement>& m) {
-  const auto table = sim::validation_case_dir(name) / "reference.csv";
-  return sim::judge(name, m, sim::read_reference_csv(table, sim::TableKinds::all), table.string());
+  return sim::judge_case(name, m);
 }
 
 void expect_all_pass(const std::vector<ValidationRow>& rows) {
