@@ -2,6 +2,8 @@
 #include "velum/core/atomic_file.hpp"
 #include "velum/core/error.hpp"
 #include "velum/core/strings.hpp"
+#include "velum/fluid/fluid_schema.hpp"
+#include "velum/sim/case_schema.hpp"
 #include "velum/sim/commands.hpp"
 #include "velum/sim/validation.hpp"
 #include "velum/sim/validation_case_file.hpp"
@@ -24,10 +26,16 @@ int check_validation_cases(const std::vector<std::string>& names) {
   std::vector<std::string> known;
   for (const auto& c : validation_cases()) known.push_back(c.name);
   int checked = 0, failed = 0;
-  auto check = [&](const fs::path& file, const std::vector<std::string>& set,
+  // `plans`: with the fixed FFT plans of velum validate's runs, where the case has a fluid to
+  // plan for (a structure-only case refuses fluid keys).
+  auto check = [&](const fs::path& file, const std::vector<std::string>& own, bool plans,
                    const std::string& what) {
     ++checked;
     try {
+      std::vector<std::string> set;
+      if (plans && fluid::has_fluid(config::load_file(case_schema(), file, own)["fluid"]))
+        set = {kFixedPlans[0], kFixedPlans[1]};
+      set.insert(set.end(), own.begin(), own.end());
       (void)check_case(file, set);
     } catch (const Error& e) {
       ++failed;
@@ -38,15 +46,12 @@ int check_validation_cases(const std::vector<std::string>& names) {
     const fs::path dir = root / name;
     VELUM_CHECK(fs::is_directory(dir), "unknown validation case '{}': no folder {}", name,
                 dir.string());
-    check(dir / "case.toml", {}, name + "/case.toml");
+    check(dir / "case.toml", {}, false, name + "/case.toml");
     if (!has_validation_case_file(dir)) continue;
     const auto spec = config::load_file(validation_case_schema(), dir / "validate.toml", {});
-    for (const auto& r : spec.array("run")) {
-      std::vector<std::string> set = {kFixedPlans[0], kFixedPlans[1]};
-      for (const auto& o : r.get<std::vector<std::string>>("set")) set.push_back(o);
-      check(dir / r.get<std::string>("case"), set,
+    for (const auto& r : spec.array("run"))
+      check(dir / r.get<std::string>("case"), r.get<std::vector<std::string>>("set"), true,
             fmt::format("{}, run '{}'", name, r.get<std::string>("name")));
-    }
   }
   fmt::print("{} case files and runs checked, {} failed\n", checked, failed);
   return failed == 0 ? 0 : 1;
