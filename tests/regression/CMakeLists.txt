@@ -70,9 +70,8 @@ add_test(NAME run_under_gnu_timeout_stops_cleanly
 set_tests_properties(run_repeated_sigterm_is_one_request run_under_gnu_timeout_stops_cleanly
                      PROPERTIES TIMEOUT 120)
 
-# Every validation/*/case.toml, and each run of validation/*/variants.toml with its --set
-# overrides, passes `velum check` (about 30 s).
-add_test(NAME validation_cases_check
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/validation_cases_check.sh $<TARGET_FILE:velum>
-                 ${PROJECT_SOURCE_DIR}/validation)
-set_tests_properties(validation_cases_check PROPERTIES TIMEOUT 300)
+# Every validation/*/case.toml, and each run of validation/*/validate.toml with its --set
+# overrides, passes `velum check` (`velum validate --check`, about 30 s).
+add_test(NAME validation_cases_check COMMAND $<TARGET_FILE:velum> validate --check)
+set_tests_properties(validation_cases_check PROPERTIES TIMEOUT 300 ENVIRONMENT
+                     "VELUM_VALIDATION_DIR=${PROJECT_SOURCE_DIR}/validation")
