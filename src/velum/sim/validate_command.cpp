@@ -2,8 +2,6 @@
 #include "velum/core/atomic_file.hpp"
 #include "velum/core/error.hpp"
 #include "velum/core/strings.hpp"
-#include "velum/fluid/fluid_schema.hpp"
-#include "velum/sim/case_schema.hpp"
 #include "velum/sim/commands.hpp"
 #include "velum/sim/validation.hpp"
 #include "velum/sim/validation_case_file.hpp"
@@ -26,17 +24,12 @@ int check_validation_cases(const std::vector<std::string>& names) {
   std::vector<std::string> known;
   for (const auto& c : validation_cases()) known.push_back(c.name);
   int checked = 0, failed = 0;
-  // `plans`: with the fixed FFT plans of velum validate's runs, where the case has a fluid to
-  // plan for (a structure-only case refuses fluid keys).
-  auto check = [&](const fs::path& file, const std::vector<std::string>& own, bool plans,
+  // A run is checked with the overrides velum validate gives it (the fixed FFT plans).
+  auto check = [&](const fs::path& file, const std::vector<std::string>& own, bool run,
                    const std::string& what) {
     ++checked;
     try {
-      std::vector<std::string> set;
-      if (plans && fluid::has_fluid(config::load_file(case_schema(), file, own)["fluid"]))
-        set = {kFixedPlans[0], kFixedPlans[1]};
-      set.insert(set.end(), own.begin(), own.end());
-      (void)check_case(file, set);
+      (void)check_case(file, run ? validation_run_overrides(file, own) : own);
     } catch (const Error& e) {
       ++failed;
       fmt::print("FAIL {}: {}\n", what, e.what());

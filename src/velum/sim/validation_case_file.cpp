@@ -3,6 +3,7 @@
 #include "velum/config/load.hpp"
 #include "velum/core/error.hpp"
 #include "velum/core/log.hpp"
+#include "velum/fluid/fluid_schema.hpp"
 #include "velum/sim/case_schema.hpp"
 #include "velum/sim/simulation.hpp"
 #include "velum/sim/time_series.hpp"
@@ -137,6 +138,15 @@ void measure_run(const fs::path& dir, const config::Node& c, const config::Node&
 
 } // namespace
 
+std::vector<std::string> validation_run_overrides(const fs::path& case_file,
+                                                  const std::vector<std::string>& set) {
+  std::vector<std::string> out;
+  if (fluid::has_fluid(config::load_file(case_schema(), case_file, set)["fluid"]))
+    out = {kFixedPlans[0], kFixedPlans[1]};
+  out.insert(out.end(), set.begin(), set.end());
+  return out;
+}
+
 std::vector<Measurement> measure_validation_case(const fs::path& dir, bool quick) {
   const auto spec = config::load_file(validation_case_schema(), dir / "validate.toml", {});
   std::vector<std::string> names;
@@ -153,9 +163,10 @@ std::vector<Measurement> measure_validation_case(const fs::path& dir, bool quick
   for (const auto& r : spec.array("run")) {
     const std::string variant = r.get<std::string>("variant");
     if (variant != "both" && (variant == "quick") != quick) continue;
-    std::vector<std::string> overrides = {kFixedPlans[0], kFixedPlans[1]};
-    for (const auto& s : r.get<std::vector<std::string>>("set")) overrides.push_back(s);
-    const auto c = config::load_file(case_schema(), dir / r.get<std::string>("case"), overrides);
+    const fs::path file = dir / r.get<std::string>("case");
+    const auto c =
+        config::load_file(case_schema(), file,
+                          validation_run_overrides(file, r.get<std::vector<std::string>>("set")));
     const std::string name = r.get<std::string>("name");
     logger("sim")->info("validate {}: run '{}'", dir.filename().string(), name);
     if (c.get<std::int64_t>("dimension") == 2)

@@ -22,8 +22,15 @@ bool has_validation_case_file(const std::filesystem::path& dir);
 /// Its `description`.
 std::string validation_case_description(const std::filesystem::path& dir);
 
+/// The overrides of one run: `set`, after the fixed FFT plans of velum validate's runs
+/// (kFixedPlans) where the case has a fluid to plan for (a structure-only case refuses fluid
+/// keys).
+std::vector<std::string> validation_run_overrides(const std::filesystem::path& case_file,
+                                                  const std::vector<std::string>& set);
+
 /// Runs the runs of the variant (full or quick) of the case in `dir` (its case.toml with each
-/// run's overrides and fixed FFT plans) and evaluates its values and measurements, in file order.
+/// run's overrides, validation_run_overrides) and evaluates its values and measurements, in file
+/// order.
 std::vector<Measurement> measure_validation_case(const std::filesystem::path& dir, bool quick);
 
 } // namespace velum::sim
