@@ -35,6 +35,18 @@ const std::vector<ValidationCase>& validation_cases() {
     auto add = [&](std::string name, std::string doc, auto fn) {
       v.push_back({std::move(name), std::move(doc), [fn](bool quick) { return fn(quick); }});
     };
+    // Cases as data: validation/<name>/validate.toml (sim/validation_case_file.hpp).
+    auto add_data = [&](std::string name) {
+      std::string doc;
+      try {
+        doc = validation_case_description(validation_case_dir(name));
+      } catch (const Error& e) {
+        doc = fmt::format("(validation/{}/validate.toml cannot be read: {})", name, e.what());
+      }
+      v.push_back({name, std::move(doc), [name](bool quick) {
+                     return measure_validation_case(validation_case_dir(name), quick);
+                   }});
+    };
     add("cantilever-tip-load", "damped cantilever, tip load vs the elastica (thesis table 4.1)",
         structure::validate_cantilever_tip_load);
     add("cantilever-gravity-csm3", "undamped cantilever under gravity vs Turek & Hron CSM3",
@@ -63,25 +75,11 @@ const std::vector<ValidationCase>& validation_cases() {
     add("sphere-re100", "steady flow past a sphere, Re = 100 (3D): Cd", ibm::sphere_re100);
     add("oscillating-cylinder", "cylinder oscillating in fluid at rest (Dütsch et al. 1998)",
         ibm::oscillating_cylinder);
-    add("filament-huang2007",
-        "flexible filament flapping in a uniform flow vs Huang, Shin & Sung 2007",
-        validate_filament_huang2007);
+    add_data("filament-huang2007");
     add("two-filaments", "two side-by-side filaments: in- or out-of-phase flapping",
         validate_two_filaments);
     add("stiff-limit", "very stiff clamped filament vs the same plate as a rigid body",
         validate_stiff_limit);
-    // Cases as data: validation/<name>/validate.toml (sim/validation_case_file.hpp).
-    auto add_data = [&](std::string name) {
-      std::string doc;
-      try {
-        doc = validation_case_description(validation_case_dir(name));
-      } catch (const Error& e) {
-        doc = fmt::format("(validation/{}/validate.toml cannot be read: {})", name, e.what());
-      }
-      v.push_back({name, std::move(doc), [name](bool quick) {
-                     return measure_validation_case(validation_case_dir(name), quick);
-                   }});
-    };
     add_data("flag-huang-sung2010");
     add_data("capsule-shear");
     return v;

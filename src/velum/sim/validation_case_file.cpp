@@ -5,8 +5,8 @@
 #include "velum/core/log.hpp"
 #include "velum/fluid/fluid_schema.hpp"
 #include "velum/sim/case_schema.hpp"
+#include "velum/sim/history_functions.hpp"
 #include "velum/sim/simulation.hpp"
-#include "velum/sim/time_series.hpp"
 #include "velum/sim/validation.hpp"
 #include "velum/sim/validation_expression.hpp"
 
@@ -16,7 +16,6 @@
 #include <cctype>
 #include <limits>
 #include <map>
-#include <numeric>
 
 namespace velum::sim {
 
@@ -107,22 +106,11 @@ void measure_run(const fs::path& dir, const config::Node& c, const config::Node&
   };
   const auto& t = sim.history()[0];
   scope.history = [&](const HistoryCall& call) {
-    const auto& h = sim.history(call.columns[0]);
-    VELUM_CHECK(!h.empty(), "{}: run '{}' sampled no '{}'", file, run, call.columns[0]);
-    const std::string_view fn = call.function;
-    if (fn == "final") return h.back();
-    if (fn == "first") return h.front();
-    if (fn == "min") return *std::min_element(h.begin(), h.end());
-    if (fn == "max") return *std::max_element(h.begin(), h.end());
-    if (fn == "sum") return std::accumulate(h.begin(), h.end(), 0.0);
-    const int periods = call.numbers.size() > 1 ? static_cast<int>(call.numbers[1]) : 0;
-    if (fn == "period_mean") {
-      const auto s = analyse_signal(t, sim.history(call.columns[1]), call.numbers[0], periods);
-      return s.n_periods > 0 ? mean_over(t, h, s.t_begin, s.t_end)
-                             : std::numeric_limits<double>::quiet_NaN();
-    }
-    const auto s = analyse_signal(t, h, call.numbers[0], periods);
-    return fn == "amplitude" ? s.amplitude : fn == "frequency" ? s.frequency : s.mean;
+    VELUM_CHECK(!sim.history(call.columns[0]).empty(), "{}: run '{}' sampled no '{}'", file, run,
+                call.columns[0]);
+    return history_function(call, t, [&](std::string_view col) -> const std::vector<double>& {
+      return sim.history(col);
+    });
   };
   for (const auto& v : spec.array("value"))
     if (const auto r = v.get<std::string>("run"); r.empty() || r == run)

@@ -9,11 +9,17 @@
 /// `case.fluid.bc.y_max.velocity[0]`) or a value named earlier; `abs(x)`; and functions of the
 /// probe history columns (COL, named as probes.csv names them), with numbers after them:
 /// - `final(COL)`, `first(COL)`, `min(COL)`, `max(COL)`, `sum(COL)` over every sample;
-/// - `amplitude(COL, t0[, N])`, `frequency(COL, t0[, N])`, `mean(COL, t0[, N])`: the period
-///   analysis of summary.json (sim/time_series.hpp, analyse_signal) of COL for t >= t0 over its
-///   last N periods (all without N);
+/// - `amplitude(COL, t0[, N])`, `frequency(COL, t0[, N])`, `mean(COL, t0[, N])`, and the span
+///   analysed, `t_begin(COL, t0[, N])`, `t_end(COL, t0[, N])`: the period analysis of
+///   summary.json (sim/time_series.hpp, analyse_signal) of COL for t >= t0 over its last N
+///   periods (all without N);
 /// - `period_mean(COL, REF, t0[, N])`: the time average of COL over the whole periods that
-///   analyse REF (as above) finds; not a number when REF has none.
+///   analyse REF (as above) finds; not a number when REF has none;
+/// - `half_range(COL, t0, t1)`: (max − min)/2 of the samples in [t0, t1]; not a number when the
+///   run ends before t1;
+/// - `power_balance(W, E, t0, t1)`: max |(W − W_0) − (E − E_0)| over the samples from the first
+///   at t >= t0 (index 0) to t1, relative to the swing max E − min E there: the work W the fluid
+///   did against the change of the energy E of the membrane.
 /// Evaluated in double precision in exactly the order written, so an expression reproduces the
 /// C++ it replaces bit for bit when it is written in the same order.
 #include <functional>

@@ -1,15 +1,10 @@
 #pragma once
-/// \file Coupled (fluid–structure) validation cases, run through the case files in
-/// validation/<case>/case.toml.
+/// \file Coupled (fluid–structure) validation cases measured in C++ (stiff-limit, two-filaments),
+/// run through the case files in validation/<case>/; the other coupled cases are data
+/// (validation/<case>/validate.toml, sim/validation_case_file.hpp).
 #include "velum/sim/validation.hpp"
 
 namespace velum::sim {
-
-/// filament-huang2007: trailing-edge half-amplitude (vs the converged value of an independent
-/// code; Huang's and a second curve reported), Strouhal number and mean drag of the flapping
-/// filament (validation/filament-huang2007/SOURCE.md). Full: L/h = 64; quick: L/h = 32, shorter
-/// (reported rows, compared with their recorded values by `velum validate --quick`).
-std::vector<Measurement> validate_filament_huang2007(bool quick);
 
 /// stiff-limit: a very stiff clamped filament at 20° incidence in a
 /// steady Re = 20 stream has the drag and lift of the same plate as a fixed rigid immersed body

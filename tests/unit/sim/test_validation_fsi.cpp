@@ -3,6 +3,8 @@
 // --quick` does. The full checks are `velum validate filament-huang2007` (L/h = 64) and
 // `velum validate stiff-limit two-filaments`.
 #include "validation_test_util.hpp"
+#include "velum/sim/validation_case_file.hpp"
+#include "velum/sim/validation_data.hpp"
 #include "velum/sim/validation_fsi.hpp"
 #include "velum/sim/validation_quick.hpp"
 
@@ -19,8 +21,10 @@ void expect_matches_record(std::vector<velum::ValidationRow> rows, const std::st
 } // namespace
 
 TEST(ValidationFsiQuick, FilamentFlapsAndMatchesItsRecordedValues) {
-  const auto rows =
-      velum::test::judged("filament-huang2007", velum::sim::validate_filament_huang2007(true));
+  // The case is data (validation/filament-huang2007/validate.toml).
+  const auto rows = velum::test::judged(
+      "filament-huang2007", velum::sim::measure_validation_case(
+                                velum::sim::validation_case_dir("filament-huang2007"), true));
   ASSERT_EQ(rows.size(), 7u);
   // The flapping must be real: a half-amplitude of at least 0.2 L by t = 22 (0.416 L measured),
   // near the published Strouhal number 0.31 (0.311 measured).

@@ -1,0 +1,68 @@
+// The history functions of validate.toml (sim/history_functions.hpp) on sampled signals whose
+// answers are known: a sine's amplitude, frequency and window; an exact energy balance.
+#include "velum/sim/history_functions.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+using namespace velum::sim;
+
+namespace {
+struct Signals {
+  std::vector<double> t;
+  std::map<std::string, std::vector<double>, std::less<>> col;
+  double call(std::string_view fn, std::vector<std::string_view> cols, std::vector<double> nums) {
+    return history_function(
+        HistoryCall{fn, std::move(cols), std::move(nums)}, t,
+        [&](std::string_view c) -> const std::vector<double>& { return col.find(c)->second; });
+  }
+};
+
+// y = 0.3 + 0.5 sin(2π f t) with f = 0.25, sampled finely over t in [0, 40]; W = E + 0.01 t²
+// below t = 20 and W = E after (the balance breaks, then holds).
+Signals signals() {
+  Signals s;
+  for (int k = 0; k <= 40000; ++k) {
+    const double t = 1e-3 * k;
+    s.t.push_back(t);
+    s.col["y"].push_back(0.3 + 0.5 * std::sin(2.0 * M_PI * 0.25 * t));
+    s.col["E"].push_back(std::cos(t));
+    s.col["W"].push_back(std::cos(t) + (t < 20.0 ? 0.01 * t * t : 0.0));
+  }
+  return s;
+}
+} // namespace
+
+TEST(HistoryFunctions, PeriodAnalysisOfASine) {
+  auto s = signals();
+  EXPECT_NEAR(s.call("amplitude", {"y"}, {10.0}), 0.5, 1e-6);
+  EXPECT_NEAR(s.call("frequency", {"y"}, {10.0, 4}), 0.25, 1e-6);
+  EXPECT_NEAR(s.call("mean", {"y"}, {10.0}), 0.3, 1e-6);
+  // The last 4 whole periods: 16 time units, ending at the last upward crossing of the midrange.
+  EXPECT_NEAR(s.call("t_end", {"y"}, {10.0, 4}) - s.call("t_begin", {"y"}, {10.0, 4}), 16.0, 1e-6);
+  EXPECT_NEAR(s.call("period_mean", {"y", "y"}, {10.0, 4}), 0.3, 1e-6);
+  EXPECT_DOUBLE_EQ(s.call("final", {"y"}, {}), s.col["y"].back());
+  EXPECT_DOUBLE_EQ(s.call("first", {"y"}, {}), 0.3);
+  EXPECT_NEAR(s.call("max", {"y"}, {}), 0.8, 1e-9);
+  EXPECT_NEAR(s.call("min", {"y"}, {}), -0.2, 1e-9);
+  // half_range over a window holding a whole period, and not a number past the run's end.
+  EXPECT_NEAR(s.call("half_range", {"y"}, {20.0, 24.0}), 0.5, 1e-9);
+  EXPECT_TRUE(std::isnan(s.call("half_range", {"y"}, {20.0, 41.0})));
+}
+
+TEST(HistoryFunctions, PowerBalanceIsExactWhereTheWorkEqualsTheEnergyChange) {
+  auto s = signals();
+  // From t = 25 on, W − W0 = E − E0 exactly: no mismatch.
+  EXPECT_NEAR(s.call("power_balance", {"W", "E"}, {25.0, 35.0}), 0.0, 1e-15);
+  // Over t = 10–15, W − E grows by 0.01 (15² − 10²) = 1.25 against an energy swing of
+  // max − min of cos over [10, 15] (= 1 − cos(10) ... ); the ratio is that mismatch / swing.
+  double emin = 1e300, emax = -1e300;
+  for (double t = 10.0; t <= 15.0; t += 1e-3) {
+    emin = std::min(emin, std::cos(t));
+    emax = std::max(emax, std::cos(t));
+  }
+  EXPECT_NEAR(s.call("power_balance", {"W", "E"}, {10.0, 15.0}), 1.25 / (emax - emin), 1e-4);
+}
