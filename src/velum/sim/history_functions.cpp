@@ -28,6 +28,7 @@ double history_function(const HistoryCall& call, const std::vector<double>& t,
       }
     return 0.5 * (hi - lo);
   }
+  if (fn == "window_mean") return mean_over(t, h, call.numbers[0], call.numbers[1]);
   if (fn == "power_balance") {
     const auto& E = column(call.columns[1]);
     const double t0 = call.numbers[0], t1 = call.numbers[1];

@@ -1,7 +1,7 @@
 #pragma once
 /// \file The history functions of the validation expressions (sim/validation_expression.hpp):
 /// `final`, `first`, `min`, `max`, `sum`, the period analysis (`amplitude`, `frequency`, `mean`,
-/// `t_begin`, `t_end`), `period_mean`, `half_range` and `power_balance`, evaluated on a run's
+/// `t_begin`, `t_end`), `period_mean`, `half_range`, `window_mean` and `power_balance`, evaluated on a run's
 /// sampled probe histories.
 #include "velum/sim/validation_expression.hpp"
 

@@ -78,8 +78,7 @@ const std::vector<ValidationCase>& validation_cases() {
     add_data("filament-huang2007");
     add("two-filaments", "two side-by-side filaments: in- or out-of-phase flapping",
         validate_two_filaments);
-    add("stiff-limit", "very stiff clamped filament vs the same plate as a rigid body",
-        validate_stiff_limit);
+    add_data("stiff-limit");
     add_data("flag-huang-sung2010");
     add_data("capsule-shear");
     return v;

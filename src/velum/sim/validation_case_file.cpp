@@ -43,6 +43,9 @@ const config::Section& validation_case_schema() {
     m.add_string("quantity").doc("its line in reference.csv");
     m.add_string("run").doc("the run it is taken from");
     m.add_string("value").doc("its expression (sim/validation_expression.hpp)");
+    m.add_string("reference")
+        .default_value("")
+        .doc("where reference.csv says `computed`: the expression that gives the reference");
     return v;
   }();
   return s;
@@ -116,12 +119,16 @@ void measure_run(const fs::path& dir, const config::Node& c, const config::Node&
     if (const auto r = v.get<std::string>("run"); r.empty() || r == run)
       values[v.get<std::string>("name")] =
           evaluate(v.get<std::string>("expr"), scope, v["expr"].origin());
-  for (const auto& m : spec.array("measure"))
-    if (m.get<std::string>("run") == run)
-      out.push_back(
-          measured(m.get<std::string>("quantity"),
-                   evaluate(m.get<std::string>("value"), scope, m["value"].origin()),
-                   fmt::format("run '{}': t = {:.4g}, {} steps", run, sim.time(), sim.steps())));
+  for (const auto& m : spec.array("measure")) {
+    if (m.get<std::string>("run") != run) continue;
+    Measurement x =
+        measured(m.get<std::string>("quantity"),
+                 evaluate(m.get<std::string>("value"), scope, m["value"].origin()),
+                 fmt::format("run '{}': t = {:.4g}, {} steps", run, sim.time(), sim.steps()));
+    if (const auto ref = m.get<std::string>("reference"); !ref.empty())
+      x.reference = evaluate(ref, scope, m["reference"].origin());
+    out.push_back(std::move(x));
+  }
 }
 
 } // namespace

@@ -18,11 +18,11 @@ struct HistoryFunction {
   int columns, min_numbers, max_numbers;
 };
 constexpr HistoryFunction kHistoryFunctions[] = {
-    {"final", 1, 0, 0},        {"first", 1, 0, 0},       {"min", 1, 0, 0},
-    {"max", 1, 0, 0},          {"sum", 1, 0, 0},         {"amplitude", 1, 1, 2},
-    {"frequency", 1, 1, 2},    {"mean", 1, 1, 2},        {"t_begin", 1, 1, 2},
-    {"t_end", 1, 1, 2},        {"period_mean", 2, 1, 2}, {"half_range", 1, 2, 2},
-    {"power_balance", 2, 2, 2}};
+    {"final", 1, 0, 0},       {"first", 1, 0, 0},        {"min", 1, 0, 0},
+    {"max", 1, 0, 0},         {"sum", 1, 0, 0},          {"amplitude", 1, 1, 2},
+    {"frequency", 1, 1, 2},   {"mean", 1, 1, 2},         {"t_begin", 1, 1, 2},
+    {"t_end", 1, 1, 2},       {"period_mean", 2, 1, 2},  {"half_range", 1, 2, 2},
+    {"window_mean", 1, 2, 2}, {"power_balance", 2, 2, 2}};
 
 // Recursive descent over the grammar of validation_expression.hpp.
 class Parser {

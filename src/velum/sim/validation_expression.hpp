@@ -16,7 +16,8 @@
 /// - `period_mean(COL, REF, t0[, N])`: the time average of COL over the whole periods that
 ///   analyse REF (as above) finds; not a number when REF has none;
 /// - `half_range(COL, t0, t1)`: (max − min)/2 of the samples in [t0, t1]; not a number when the
-///   run ends before t1;
+///   run ends before t1; `window_mean(COL, t0, t1)`: the time average over [t0, t1] (linear
+///   between samples);
 /// - `power_balance(W, E, t0, t1)`: max |(W − W_0) − (E − E_0)| over the samples from the first
 ///   at t >= t0 (index 0) to t1, relative to the swing max E − min E there: the work W the fluid
 ///   did against the change of the energy E of the membrane.

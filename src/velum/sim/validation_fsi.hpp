@@ -1,15 +1,10 @@
 #pragma once
-/// \file Coupled (fluid–structure) validation cases measured in C++ (stiff-limit, two-filaments),
+/// \file The coupled (fluid–structure) validation case measured in C++ (two-filaments),
 /// run through the case files in validation/<case>/; the other coupled cases are data
 /// (validation/<case>/validate.toml, sim/validation_case_file.hpp).
 #include "velum/sim/validation.hpp"
 
 namespace velum::sim {
-
-/// stiff-limit: a very stiff clamped filament at 20° incidence in a
-/// steady Re = 20 stream has the drag and lift of the same plate as a fixed rigid immersed body
-/// (within 1 %, EI = 100); EI = 1 shows the approach. Full: L/h = 32; quick: L/h = 16.
-std::vector<Measurement> validate_stiff_limit(bool quick);
 
 /// One run of validation/two-filaments/case.toml with leading edges at y = ±gap/2.
 struct TwoFilamentResult {

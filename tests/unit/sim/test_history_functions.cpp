@@ -51,6 +51,8 @@ TEST(HistoryFunctions, PeriodAnalysisOfASine) {
   // half_range over a window holding a whole period, and not a number past the run's end.
   EXPECT_NEAR(s.call("half_range", {"y"}, {20.0, 24.0}), 0.5, 1e-9);
   EXPECT_TRUE(std::isnan(s.call("half_range", {"y"}, {20.0, 41.0})));
+  // The time average over a whole period is the mean.
+  EXPECT_NEAR(s.call("window_mean", {"y"}, {20.0, 24.0}), 0.3, 1e-9);
 }
 
 TEST(HistoryFunctions, PowerBalanceIsExactWhereTheWorkEqualsTheEnergyChange) {

@@ -41,7 +41,9 @@ TEST(ValidationFsiQuick, FilamentFlapsAndMatchesItsRecordedValues) {
 
 TEST(ValidationFsiQuick, StiffFilamentHasTheForcesOfTheRigidPlate) {
   // Quick: L/h = 16; EI = 100 within 1 % of the rigid body.
-  const auto rows = velum::test::judged("stiff-limit", velum::sim::validate_stiff_limit(true));
+  const auto rows = velum::test::judged(
+      "stiff-limit",
+      velum::sim::measure_validation_case(velum::sim::validation_case_dir("stiff-limit"), true));
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& r : rows) EXPECT_NE(velum::verdict(r), velum::Verdict::fail) << r.quantity;
   EXPECT_LT(rows[2].error, 0.01);
