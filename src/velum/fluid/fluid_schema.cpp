@@ -51,6 +51,8 @@ config::Section fluid_schema() {
   s.add_float("cfl").at_least(0).default_value(0.0).doc(
       "adaptive dt from this target CFL (0: fixed dt = run.dt)");
   s.add_float("cfl_max").greater_than(0).default_value(0.8).doc("stop when the CFL exceeds this");
+  s.add_float("dt_max").greater_than(0).optional().unit("s").doc(
+      "adaptive dt: the largest step (needed where the fluid starts at rest, which gives no CFL)");
   s.add_choice("viscous_solver", {"adi", "exact"})
       .default_value("adi")
       .doc("Crank-Nicolson viscous solve: adi (approximate factorisation in delta form, second "
@@ -201,6 +203,7 @@ FluidParams fluid_params_from_config(const config::Node& fluid) {
   p.cfl_max = fluid.get<double>("cfl_max");
   if (p.cfl_target > p.cfl_max)
     fluid.fail("cfl", fmt::format("the target CFL exceeds cfl_max = {}", p.cfl_max));
+  if (const auto dt_max = fluid.get_optional<double>("dt_max")) p.dt_max = *dt_max;
   p.viscous_solver =
       fluid.get<std::string>("viscous_solver") == "adi" ? ViscousSolver::adi : ViscousSolver::exact;
   const config::Node& fft = fluid["fft"];

@@ -269,7 +269,7 @@ void NavierStokes<Dim>::predict() {
     if (dt_prev_ > 0.0) dt = std::min(dt, params_.dt_growth * dt_prev_);
     VELUM_CHECK(std::isfinite(dt) && dt > 0.0,
                 "fluid: adaptive dt is undefined at step {} (the fluid is at rest and dt_max is "
-                "infinite); set fluid dt_max",
+                "infinite); set fluid.dt_max",
                 step_);
     dt_ = dt;
   } else {

@@ -305,3 +305,21 @@ TEST(Cases, BodyProbesNameTheirBodyAndQuantity) {
   EXPECT_NE(msg.find("probe[0].quantity"), std::string::npos) << msg;
   EXPECT_NE(msg.find("hydro_moment is recorded for rigid bodies"), std::string::npos) << msg;
 }
+
+// Adaptive dt from a fluid at rest has no CFL to follow: the run says which key gives the first
+// step (fluid.dt_max), and runs with it.
+TEST(Cases, AdaptiveDtFromRestNeedsDtMaxAndNamesIt) {
+  sim::RunOptions opt;
+  opt.case_file = kCases / "lid-driven-cavity-2d.toml";
+  opt.out_dir = temp_dir("adaptive_dt_from_rest");
+  opt.overrides = {"fluid.cfl=0.5", "run.end_time=0.02", "fluid.grid.cells=[16,16]"};
+  try {
+    (void)sim::run_case(opt);
+    ADD_FAILURE() << "a fluid at rest with fluid.cfl > 0 and no fluid.dt_max ran";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("set fluid.dt_max"), std::string::npos) << e.what();
+  }
+  opt.overrides.push_back("fluid.dt_max=0.01");
+  opt.overwrite = true;
+  EXPECT_EQ(sim::run_case(opt), 0);
+}
