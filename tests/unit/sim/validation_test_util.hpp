@@ -1,5 +1,5 @@
 #pragma once
-// Helpers of the validation-case tests (test_validation_{fsi,flag,capsule}.cpp): a case's
+// Helpers of the validation-case tests (test_validation_fsi.cpp): a case's
 // measurements judged against its reference table, as `velum validate` judges them before a
 // quick run compares its rows with their recorded values (sim/validation_quick.hpp).
 #include "velum/sim/reference_table.hpp"
