@@ -11,24 +11,19 @@
 using namespace velum::fluid;
 using velum::fluid::testing::expect_all_pass;
 
-namespace {
-std::vector<velum::ValidationRow> judged(const std::string& name,
-                                         const std::vector<velum::Measurement>& m) {
-  return velum::sim::judge_case(name, m);
-}
-} // namespace
+namespace {} // namespace
 
 TEST(FluidValidationQuick, TaylorGreen2D) {
-  expect_all_pass(judged("taylor-green-2d", validation::taylor_green_2d(true)));
+  expect_all_pass(velum::sim::judge_case("taylor-green-2d", validation::taylor_green_2d(true)));
 }
 TEST(FluidValidationQuick, Beltrami3D) {
-  expect_all_pass(judged("taylor-green-3d", validation::taylor_green_3d(true)));
+  expect_all_pass(velum::sim::judge_case("taylor-green-3d", validation::taylor_green_3d(true)));
 }
 TEST(FluidValidationQuick, Poiseuille) {
-  expect_all_pass(judged("poiseuille", validation::poiseuille(true)));
+  expect_all_pass(velum::sim::judge_case("poiseuille", validation::poiseuille(true)));
 }
 TEST(FluidValidationQuick, FreeStream) {
-  expect_all_pass(judged("free-stream", validation::free_stream(true)));
+  expect_all_pass(velum::sim::judge_case("free-stream", validation::free_stream(true)));
 }
 
 TEST(FluidValidationQuick, LidDrivenCavityRe100Coarse) {
@@ -45,7 +40,7 @@ TEST(FluidValidationQuick, LidDrivenCavityRe100Coarse) {
       EXPECT_LE(x.value, 0.02) << x.quantity;
     }
   EXPECT_EQ(deviations, 2);
-  expect_all_pass(judged("lid-driven-cavity", m));
+  expect_all_pass(velum::sim::judge_case("lid-driven-cavity", m));
 }
 
 TEST(FluidValidationQuick, LidDrivenCavityMatchesItsRecordedQuickValues) {

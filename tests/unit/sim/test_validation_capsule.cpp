@@ -14,8 +14,7 @@
 TEST(ValidationCapsuleQuick, DeformationPerCapillaryNumberFollowsSmallDeformationTheory) {
   using namespace velum::sim;
   const auto dir = validation_case_dir("capsule-shear");
-  auto rows = judge("capsule-shear", measure_validation_case(dir, true),
-                    read_reference_csv(dir / "reference.csv", TableKinds::all), "reference.csv");
+  auto rows = judge_case("capsule-shear", measure_validation_case(dir, true));
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& r : rows) {
     RecordProperty(r.quantity, std::to_string(r.value));

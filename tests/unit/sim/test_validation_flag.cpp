@@ -14,8 +14,7 @@
 TEST(ValidationFlagQuick, FlagFlapsWithoutSelfIntersection) {
   using namespace velum::sim;
   const auto dir = validation_case_dir("flag-huang-sung2010");
-  auto rows = judge("flag-huang-sung2010", measure_validation_case(dir, true),
-                    read_reference_csv(dir / "reference.csv", TableKinds::all), "reference.csv");
+  auto rows = judge_case("flag-huang-sung2010", measure_validation_case(dir, true));
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(velum::verdict(rows[2]), velum::Verdict::pass) << "no self-intersection";
   // St within 20 % of the published 0.263 at this coarse grid (0.223 measured).

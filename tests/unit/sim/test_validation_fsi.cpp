@@ -2,8 +2,8 @@
 // compared with its recorded value (validation/<case>/quick-reference.csv) as `velum validate
 // --quick` does. The full checks are `velum validate filament-huang2007` (L/h = 64) and
 // `velum validate stiff-limit two-filaments`.
-#include "validation_test_util.hpp"
 #include "velum/sim/validation_case_file.hpp"
+#include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
 #include "velum/sim/validation_fsi.hpp"
 #include "velum/sim/validation_quick.hpp"
@@ -22,7 +22,7 @@ void expect_matches_record(std::vector<velum::ValidationRow> rows, const std::st
 
 TEST(ValidationFsiQuick, FilamentFlapsAndMatchesItsRecordedValues) {
   // The case is data (validation/filament-huang2007/validate.toml).
-  const auto rows = velum::test::judged(
+  const auto rows = velum::sim::judge_case(
       "filament-huang2007", velum::sim::measure_validation_case(
                                 velum::sim::validation_case_dir("filament-huang2007"), true));
   ASSERT_EQ(rows.size(), 7u);
@@ -41,7 +41,7 @@ TEST(ValidationFsiQuick, FilamentFlapsAndMatchesItsRecordedValues) {
 
 TEST(ValidationFsiQuick, StiffFilamentHasTheForcesOfTheRigidPlate) {
   // Quick: L/h = 16; EI = 100 within 1 % of the rigid body.
-  const auto rows = velum::test::judged(
+  const auto rows = velum::sim::judge_case(
       "stiff-limit",
       velum::sim::measure_validation_case(velum::sim::validation_case_dir("stiff-limit"), true));
   ASSERT_EQ(rows.size(), 4u);
@@ -57,7 +57,8 @@ TEST(ValidationFsiQuick, TwoFilamentsEightTenthsOfALengthApartFlapOutOfPhase) {
   // Velum's own result (validation/two-filaments/SOURCE.md): from an in-phase start, two
   // filaments 0.8 L apart turn out of phase by t ≈ 27 (correlation −0.73 over t = 27–32 with the
   // converged forcing; −0.95 over t = 40–60), without touching.
-  const auto rows = velum::test::judged("two-filaments", velum::sim::validate_two_filaments(true));
+  const auto rows =
+      velum::sim::judge_case("two-filaments", velum::sim::validate_two_filaments(true));
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_LT(rows[0].value, -0.5);
   EXPECT_EQ(velum::verdict(rows[1]), velum::Verdict::pass) << "no interpenetration";

@@ -12,10 +12,6 @@
 namespace velum::structure {
 namespace {
 
-std::vector<ValidationRow> judged(const std::string& name, const std::vector<Measurement>& m) {
-  return sim::judge_case(name, m);
-}
-
 void expect_all_pass(const std::vector<ValidationRow>& rows) {
   ASSERT_FALSE(rows.empty());
   int checked = 0;
@@ -31,7 +27,7 @@ void expect_all_pass(const std::vector<ValidationRow>& rows) {
 }
 
 TEST(Validation, CantileverTipLoadQuick) {
-  const auto rows = judged("cantilever-tip-load", validate_cantilever_tip_load(true));
+  const auto rows = sim::judge_case("cantilever-tip-load", validate_cantilever_tip_load(true));
   expect_all_pass(rows);
   // converging with n: the error at the largest table load falls from n = 8 to n = 32
   double e8 = -1, e32 = -1;
@@ -45,14 +41,15 @@ TEST(Validation, CantileverTipLoadQuick) {
 }
 
 TEST(Validation, CantileverGravityCsm3Quick) {
-  expect_all_pass(judged("cantilever-gravity-csm3", validate_cantilever_gravity_csm3(true)));
+  expect_all_pass(
+      sim::judge_case("cantilever-gravity-csm3", validate_cantilever_gravity_csm3(true)));
 }
 
 TEST(Validation, InflatedRingQuick) {
-  expect_all_pass(judged("inflated-ring", validate_inflated_ring(true)));
+  expect_all_pass(sim::judge_case("inflated-ring", validate_inflated_ring(true)));
 }
 TEST(Validation, InflatedSphereQuick) {
-  expect_all_pass(judged("inflated-sphere", validate_inflated_sphere(true)));
+  expect_all_pass(sim::judge_case("inflated-sphere", validate_inflated_sphere(true)));
 }
 
 TEST(Validation, PlateBending3DQuick) {
@@ -63,7 +60,7 @@ TEST(Validation, PlateBending3DQuick) {
   // stays within 5% at n = 16 (measured +1.77%, +0.60% at n = 8, 16 on the 2-triangle mesh;
   // method (S.15c)). With the clamp (S.28) the remaining error comes from the free sides and
   // falls faster than first order (4-triangle: +2.38%, +0.99%; method S.28).
-  const auto rows = judged("plate-bending-3d", validate_plate_bending_3d(true));
+  const auto rows = sim::judge_case("plate-bending-3d", validate_plate_bending_3d(true));
   ASSERT_EQ(rows.size(), 12u);
   for (const auto& r : rows) {
     EXPECT_TRUE(std::isfinite(r.value)) << r.quantity;
