@@ -245,7 +245,8 @@ config::Section build() {
            "in degrees (3D: of its x–y projection; round-off when D ≈ 0), the semi-axes a_max, "
            "(3D: a_mid,) a_min, the enclosed area (2D, per unit span) or volume (3D), the "
            "centroid, and spin: the membrane's rotation rate about z through the centroid "
-           "[rad/s] (least squares over the nodes; the tank-treading rate)");
+           "[rad/s] (least squares over the nodes; the tank-treading rate), and mean_radius: the "
+           "nodes' mean distance from their mean position [m]");
   probe.add_float("reference_speed")
       .greater_than(0)
       .default_value(1.0)

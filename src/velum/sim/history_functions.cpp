@@ -42,6 +42,11 @@ double history_function(const HistoryCall& call, const std::vector<double>& t,
     }
     return balance / std::max(emax - emin, 1e-300);
   }
+  if (fn.starts_with("extreme_")) {
+    const auto o = analyse_extremes(t, h, call.numbers[0]);
+    if (o.n_periods == 0) return std::numeric_limits<double>::quiet_NaN();
+    return fn == "extreme_mean" ? o.mean : fn == "extreme_amplitude" ? o.amplitude : o.frequency;
+  }
   const int periods = call.numbers.size() > 1 ? static_cast<int>(call.numbers[1]) : 0;
   if (fn == "period_mean") {
     const auto s = analyse_signal(t, column(call.columns[1]), call.numbers[0], periods);

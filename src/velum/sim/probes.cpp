@@ -194,6 +194,16 @@ void sample_shape(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
     den += rx * rx + ry * ry;
   }
   row.push_back(den > 0.0 ? num / den : 0.0);
+  // Mean radius: the nodes' mean distance from their mean position, (1/n) Σ |x_i − x̄|, the
+  // radius of a membrane inflated or relaxed to a circle / sphere (each term divided by n before
+  // it is summed, as the mean position is).
+  const auto& x = m.positions();
+  const double n = static_cast<double>(x.size());
+  Vec<Dim> mean{};
+  for (const auto& q : x) mean += q / n;
+  double radius = 0.0;
+  for (const auto& q : x) radius += norm(q - mean) / n;
+  row.push_back(radius);
 }
 
 template <int Dim>
@@ -203,6 +213,7 @@ std::vector<std::string> shape_columns() {
   cols.insert(cols.end(), {"a_min", Dim == 2 ? "enclosed_area" : "enclosed_volume"});
   for (int d = 0; d < Dim; ++d) cols.push_back(fmt::format("centroid.{}", axis_name(d)));
   cols.push_back("spin");
+  cols.push_back("mean_radius");
   return cols;
 }
 

@@ -75,4 +75,60 @@ SignalStats analyse_signal(std::span<const double> t, std::span<const double> y,
   return st;
 }
 
+ExtremeStats analyse_extremes(std::span<const double> t_all, std::span<const double> y_all,
+                              double t_start) {
+  std::size_t k0 = 0;
+  while (k0 < t_all.size() && t_all[k0] < t_start) ++k0;
+  const auto t = t_all.subspan(k0), u = y_all.subspan(k0);
+  ExtremeStats o;
+  if (u.size() < 3) return o;
+  const auto [lo_it, hi_it] = std::minmax_element(u.begin(), u.end());
+  const double mid = 0.5 * (*lo_it + *hi_it), band = 0.1 * (*hi_it - *lo_it);
+  std::vector<double> tmin, vmin, vmax;
+  auto refine = [&](std::size_t i, double& tp, double& vp) {
+    tp = t[i];
+    vp = u[i];
+    if (i == 0 || i + 1 >= u.size()) return;
+    const double a = u[i - 1], b = u[i], c = u[i + 1], den = a - 2.0 * b + c;
+    if (den == 0.0) return;
+    const double d = 0.5 * (a - c) / den;
+    vp = b - 0.25 * (a - c) * d;
+    tp = t[i] + d * (t[i + 1] - t[i]);
+  };
+  int state = 0; // -1 below the band, +1 above
+  std::size_t ext = 0;
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    double tp = 0.0, vp = 0.0;
+    if (state <= 0 && u[i] > mid + band) {
+      if (state < 0) {
+        refine(ext, tp, vp);
+        tmin.push_back(tp);
+        vmin.push_back(vp);
+      }
+      state = 1;
+      ext = i;
+    } else if (state >= 0 && u[i] < mid - band) {
+      if (state > 0) {
+        refine(ext, tp, vp);
+        vmax.push_back(vp);
+      }
+      state = -1;
+      ext = i;
+    }
+    if (state > 0 && u[i] > u[ext]) ext = i;
+    if (state < 0 && u[i] < u[ext]) ext = i;
+  }
+  if (tmin.size() < 2 || vmax.empty()) return o;
+  o.n_periods = static_cast<int>(tmin.size()) - 1;
+  o.frequency = o.n_periods / (tmin.back() - tmin.front());
+  double mn = 0.0, mx = 0.0;
+  for (double v : vmin) mn += v;
+  for (double v : vmax) mx += v;
+  mn /= static_cast<double>(vmin.size());
+  mx /= static_cast<double>(vmax.size());
+  o.mean = 0.5 * (mx + mn);
+  o.amplitude = 0.5 * (mx - mn);
+  return o;
+}
+
 } // namespace velum::sim

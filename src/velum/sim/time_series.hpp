@@ -25,4 +25,19 @@ double mean_over(std::span<const double> t, std::span<const double> y, double a,
 SignalStats analyse_signal(std::span<const double> t, std::span<const double> y,
                            double t_start = -1e300, int max_periods = 0);
 
+/// An oscillation from its extremes, as Turek & Hron (2006) define mean and amplitude.
+struct ExtremeStats {
+  int n_periods = 0;      ///< minima − 1 (0: fewer than two minima or no maximum)
+  double mean = 0.0;      ///< (mean of the maxima + mean of the minima) / 2
+  double amplitude = 0.0; ///< (mean of the maxima − mean of the minima) / 2
+  double frequency = 0.0; ///< n_periods / (time of the last minimum − time of the first)
+};
+
+/// Analyses y(t) for t >= t_start from its extremes. The signal is split into excursions below
+/// and above its midrange with a hysteresis of 10 % of its range, so small fast oscillations on
+/// a slow one (the axial modes of a bending bar) do not count as extremes; each extreme is refined
+/// by the parabola through its sample and the two beside it.
+ExtremeStats analyse_extremes(std::span<const double> t, std::span<const double> y,
+                              double t_start = -1e300);
+
 } // namespace velum::sim

@@ -49,14 +49,11 @@ const std::vector<ValidationCase>& validation_cases() {
     };
     add("cantilever-tip-load", "damped cantilever, tip load vs the elastica (thesis table 4.1)",
         structure::validate_cantilever_tip_load);
-    add("cantilever-gravity-csm3", "undamped cantilever under gravity vs Turek & Hron CSM3",
-        structure::validate_cantilever_gravity_csm3);
+    add_data("cantilever-gravity-csm3");
     add("plate-bending-3d", "square plate clamped on one edge vs the beam and the elastica",
         structure::validate_plate_bending_3d);
-    add("inflated-ring", "closed 2D ring under pressure vs the analytic radius",
-        structure::validate_inflated_ring);
-    add("inflated-sphere", "closed icosphere under pressure vs the analytic radius",
-        structure::validate_inflated_sphere);
+    add_data("inflated-ring");
+    add_data("inflated-sphere");
     add("taylor-green-2d", "2D Taylor-Green vortex: 2nd order in space and time",
         fluid::validation::taylor_green_2d);
     add("taylor-green-3d", "3D ABC Beltrami flow: 2nd order in space and time",

@@ -17,12 +17,23 @@ struct HistoryFunction {
   std::string_view name;
   int columns, min_numbers, max_numbers;
 };
-constexpr HistoryFunction kHistoryFunctions[] = {
-    {"final", 1, 0, 0},       {"first", 1, 0, 0},        {"min", 1, 0, 0},
-    {"max", 1, 0, 0},         {"sum", 1, 0, 0},          {"amplitude", 1, 1, 2},
-    {"frequency", 1, 1, 2},   {"mean", 1, 1, 2},         {"t_begin", 1, 1, 2},
-    {"t_end", 1, 1, 2},       {"period_mean", 2, 1, 2},  {"half_range", 1, 2, 2},
-    {"window_mean", 1, 2, 2}, {"power_balance", 2, 2, 2}};
+constexpr HistoryFunction kHistoryFunctions[] = {{"final", 1, 0, 0},
+                                                 {"first", 1, 0, 0},
+                                                 {"min", 1, 0, 0},
+                                                 {"max", 1, 0, 0},
+                                                 {"sum", 1, 0, 0},
+                                                 {"amplitude", 1, 1, 2},
+                                                 {"frequency", 1, 1, 2},
+                                                 {"mean", 1, 1, 2},
+                                                 {"t_begin", 1, 1, 2},
+                                                 {"t_end", 1, 1, 2},
+                                                 {"period_mean", 2, 1, 2},
+                                                 {"half_range", 1, 2, 2},
+                                                 {"window_mean", 1, 2, 2},
+                                                 {"power_balance", 2, 2, 2},
+                                                 {"extreme_mean", 1, 1, 1},
+                                                 {"extreme_amplitude", 1, 1, 1},
+                                                 {"extreme_frequency", 1, 1, 1}};
 
 // Recursive descent over the grammar of validation_expression.hpp.
 class Parser {
@@ -107,10 +118,10 @@ private:
     }
     const std::string_view n = name();
     if (!eat('(')) return scope_.name(n);
-    if (n == "abs") {
+    if (n == "abs" || n == "log2") {
       const double v = sum();
       if (!eat(')')) fail("')'");
-      return std::abs(v);
+      return n == "abs" ? std::abs(v) : std::log2(v);
     }
     for (const auto& f : kHistoryFunctions) {
       if (n != f.name) continue;
@@ -128,7 +139,7 @@ private:
                                 f.max_numbers, got));
       return scope_.history(call);
     }
-    std::string known = "abs";
+    std::string known = "abs, log2";
     for (const auto& f : kHistoryFunctions) known += fmt::format(", {}", f.name);
     throw Error(fmt::format("{}: '{}': unknown function '{}' (known: {})", where_, s_, n, known));
   }

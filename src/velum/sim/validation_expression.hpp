@@ -6,7 +6,8 @@
 ///
 /// Grammar: `+ - * /` (left to right, `*` `/` before `+` `-`), unary `-`, parentheses, numbers;
 /// names: `case.KEY` (a number of the resolved case, KEY as `--set` writes it, e.g.
-/// `case.fluid.bc.y_max.velocity[0]`) or a value named earlier; `abs(x)`; and functions of the
+/// `case.fluid.bc.y_max.velocity[0]`) or a value named earlier; `abs(x)`, `log2(x)` (an observed
+/// order from two errors, log2(e_h / e_h/2)); and functions of the
 /// probe history columns (COL, named as probes.csv names them), with numbers after them:
 /// - `final(COL)`, `first(COL)`, `min(COL)`, `max(COL)`, `sum(COL)` over every sample;
 /// - `amplitude(COL, t0[, N])`, `frequency(COL, t0[, N])`, `mean(COL, t0[, N])`, and the span
@@ -20,7 +21,10 @@
 ///   between samples);
 /// - `power_balance(W, E, t0, t1)`: max |(W − W_0) − (E − E_0)| over the samples from the first
 ///   at t >= t0 (index 0) to t1, relative to the swing max E − min E there: the work W the fluid
-///   did against the change of the energy E of the membrane.
+///   did against the change of the energy E of the membrane;
+/// - `extreme_mean(COL, t0)`, `extreme_amplitude(COL, t0)`, `extreme_frequency(COL, t0)`: the
+///   oscillation of COL for t >= t0 from its extremes, Turek & Hron's mean and amplitude
+///   (sim/time_series.hpp, analyse_extremes); not a number with fewer than two minima.
 /// Evaluated in double precision in exactly the order written, so an expression reproduces the
 /// C++ it replaces bit for bit when it is written in the same order.
 #include <functional>

@@ -41,10 +41,6 @@ void run_tip_load(TipLoadRun& run);
 /// equilibrium gives unusable tips.
 std::vector<Measurement> validate_cantilever_tip_load(bool quick);
 
-/// cantilever-gravity-csm3: the tip displacement's mean, amplitude and frequency (Turek & Hron
-/// CSM3), 64 nodes (thesis table 4.2); quick: 5 s instead of 10 s of simulated time.
-std::vector<Measurement> validate_cantilever_gravity_csm3(bool quick);
-
 /// One static square-plate run of plate-bending-3d: plate L = W = 1 m, E = 1e6 Pa, nu = 0.3,
 /// h = 0.05 m (D = E h^3/(12(1 - nu^2))), n x n squares of 2 triangles (one diagonal) or 4
 /// (centre node), clamped on one side (S.28; or two pinned rows), a uniform line load
@@ -83,15 +79,5 @@ double plate_clamp_term(int n, bool four);
 /// (S.28); also the n -> infinity extrapolation with the observed order, and the thesis's two
 /// pinned rows with the clamp term (S.15d). quick: n = 8, 16 (small load), n = 8 (large load).
 std::vector<Measurement> validate_plate_bending_3d(bool quick);
-
-/// inflated-ring: the relaxed mean radius of a closed 2D ring (springs, bending, volume/global =
-/// enclosed area, pressure), compared with the analytic hoop-tension balance; quick: 64 nodes
-/// and one pressure.
-std::vector<Measurement> validate_inflated_ring(bool quick);
-
-/// inflated-sphere: the relaxed mean radius of a closed icosphere (Van Gelder springs, bending,
-/// volume/global, pressure), compared with the analytic equibiaxial dilation; quick: 642 nodes
-/// and one pressure.
-std::vector<Measurement> validate_inflated_sphere(bool quick);
 
 } // namespace velum::structure

@@ -113,11 +113,11 @@ quantity = "shape"
   fs::remove_all(out);
   sim.run(out);
   const auto& cols = sim.columns();
-  const std::vector<std::string> want = {"ball.shape.D",          "ball.shape.inclination_deg",
-                                         "ball.shape.a_max",      "ball.shape.a_mid",
-                                         "ball.shape.a_min",      "ball.shape.enclosed_volume",
-                                         "ball.shape.centroid.x", "ball.shape.centroid.y",
-                                         "ball.shape.centroid.z", "ball.shape.spin"};
+  const std::vector<std::string> want = {
+      "ball.shape.D",          "ball.shape.inclination_deg", "ball.shape.a_max",
+      "ball.shape.a_mid",      "ball.shape.a_min",           "ball.shape.enclosed_volume",
+      "ball.shape.centroid.x", "ball.shape.centroid.y",      "ball.shape.centroid.z",
+      "ball.shape.spin",       "ball.shape.mean_radius"};
   ASSERT_EQ(cols.size(), want.size() + 1);
   for (std::size_t k = 0; k < want.size(); ++k) EXPECT_EQ(cols[k + 1], want[k]);
   const auto& h = sim.history();
@@ -127,6 +127,7 @@ quantity = "shape"
   EXPECT_NEAR(h[8].back(), -0.25, 1e-12);
   EXPECT_NEAR(h[9].back(), 1.0, 1e-12);
   EXPECT_NEAR(h[10].back(), 0.0, 1e-12); // at rest: no spin
+  EXPECT_NEAR(h[11].back(), 0.5, 1e-12); // every node on the sphere of radius 0.5
 
   const std::string open = R"(dimension = 2
 [run]

@@ -87,6 +87,7 @@ point = [0.25, 0.5]
                                           "ring.shape.centroid.x",
                                           "ring.shape.centroid.y",
                                           "ring.shape.spin",
+                                          "ring.shape.mean_radius",
                                           "fluid_pressure(0.25,0.5)",
                                           "u.x",
                                           "u.y"};

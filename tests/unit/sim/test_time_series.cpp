@@ -48,3 +48,31 @@ TEST(Signal, MeanOverAWindowIsExactForLinearPieces) {
   EXPECT_NEAR(velum::sim::mean_over(t, y, 1.0, 2.0), 2.0, 1e-14);
   EXPECT_NEAR(velum::sim::mean_over(t, y, 0.5, 1.5), 1.75, 1e-14);
 }
+
+TEST(Signal, ExtremesOfASlowOscillationWithAFastRipple) {
+  // y = m + a cos(2π f t) plus a ripple of 2 % at 23 f: the hysteresis keeps the ripple's
+  // extremes out, so mean, amplitude and frequency are those of the slow oscillation (the
+  // ripple shifts each extreme by at most its own amplitude).
+  const double m = -0.06, a = 0.065, f = 1.1;
+  std::vector<double> t, y;
+  for (int i = 0; i <= 100000; ++i) {
+    t.push_back(i * 1e-4);
+    y.push_back(m + a * std::cos(2 * M_PI * f * t.back()) +
+                0.02 * a * std::sin(2 * M_PI * 23.0 * f * t.back()));
+  }
+  const auto o = velum::sim::analyse_extremes(t, y, 0.0);
+  EXPECT_EQ(o.n_periods, 10); // 11 minima at (k + 1/2)/f, k = 0..10, in t <= 10
+  EXPECT_NEAR(o.frequency, f, 2e-3 * f);
+  EXPECT_NEAR(o.mean, m, 0.03 * a);
+  EXPECT_NEAR(o.amplitude, a, 0.03 * a);
+  // Without the ripple, the parabola through three samples finds the extremes to O(Δt²).
+  for (std::size_t i = 0; i < t.size(); ++i) y[i] = m + a * std::cos(2 * M_PI * f * t[i]);
+  const auto c = velum::sim::analyse_extremes(t, y, 0.0);
+  EXPECT_NEAR(c.frequency, f, 1e-9);
+  EXPECT_NEAR(c.mean, m, 1e-9);
+  EXPECT_NEAR(c.amplitude, a, 1e-9);
+  // From t0 = 5 on, only the minima after 5 count.
+  EXPECT_LT(velum::sim::analyse_extremes(t, y, 5.0).n_periods, c.n_periods);
+  // A monotone signal has no periods.
+  EXPECT_EQ(velum::sim::analyse_extremes(t, t, 0.0).n_periods, 0);
+}

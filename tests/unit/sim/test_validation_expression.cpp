@@ -50,6 +50,7 @@ TEST(ValidationExpression, ArithmeticInTheOrderWritten) {
   EXPECT_DOUBLE_EQ(eval("-2 * -3"), 6.0);
   EXPECT_DOUBLE_EQ(eval("1e-3 * 2.5E2"), 0.25);
   EXPECT_DOUBLE_EQ(eval("abs(1 - 3)"), 2.0);
+  EXPECT_EQ(eval("log2(0.3 / 0.075)"), std::log2(0.3 / 0.075));
   // Left to right, as C++ evaluates a * b * c / d: the same double, not merely a close one.
   const double mu = 0.1, sr = 0.1, a = 1.0, Eh = 32.0;
   EXPECT_EQ(eval("case.fluid.nu * 0.1 * 1.0 / (3.0 * case.membrane[0].force[0].E / 8.0)"),
@@ -68,8 +69,9 @@ TEST(ValidationExpression, ErrorsSayWhereAndWhat) {
       << error_of("1 +");
   EXPECT_NE(error_of("(1 + 2").find("expected ')'"), std::string::npos);
   EXPECT_NE(error_of("1 2").find("expected an operator or the end at column 3"), std::string::npos);
-  EXPECT_NE(error_of("median(shape.D)").find("unknown function 'median' (known: abs, final, "),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("median(shape.D)").find("unknown function 'median' (known: abs, log2, final, "),
+      std::string::npos);
   EXPECT_NE(error_of("mean(shape.D)").find("mean() takes 1 column and 1 to 2 numbers, not 0"),
             std::string::npos)
       << error_of("mean(shape.D)");

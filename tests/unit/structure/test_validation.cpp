@@ -1,6 +1,7 @@
 // Quick variants of the validations (the full ones run through `velum validate`), judged against
 // their references (validation/<case>/reference.csv) as `velum validate` judges them.
 #include "velum/core/error.hpp"
+#include "velum/sim/validation_case_file.hpp"
 #include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
 #include "velum/structure/validation.hpp"
@@ -40,16 +41,19 @@ TEST(Validation, CantileverTipLoadQuick) {
   EXPECT_LT(e32, 0.5 * e8);
 }
 
-TEST(Validation, CantileverGravityCsm3Quick) {
-  expect_all_pass(
-      sim::judge_case("cantilever-gravity-csm3", validate_cantilever_gravity_csm3(true)));
+// Cases as data: validation/<case>/validate.toml's quick runs.
+std::vector<ValidationRow> judge_data_case(const std::string& name) {
+  return sim::judge_case(name, sim::measure_validation_case(sim::validation_case_dir(name), true));
 }
 
+TEST(Validation, CantileverGravityCsm3Quick) {
+  expect_all_pass(judge_data_case("cantilever-gravity-csm3"));
+}
 TEST(Validation, InflatedRingQuick) {
-  expect_all_pass(sim::judge_case("inflated-ring", validate_inflated_ring(true)));
+  expect_all_pass(judge_data_case("inflated-ring"));
 }
 TEST(Validation, InflatedSphereQuick) {
-  expect_all_pass(sim::judge_case("inflated-sphere", validate_inflated_sphere(true)));
+  expect_all_pass(judge_data_case("inflated-sphere"));
 }
 
 TEST(Validation, PlateBending3DQuick) {
