@@ -42,6 +42,7 @@ double history_function(const HistoryCall& call, const std::vector<double>& t,
     }
     return balance / std::max(emax - emin, 1e-300);
   }
+  if (fn == "correlation") return correlation_over(t, h, column(call.columns[1]), call.numbers[0]);
   if (fn.starts_with("extreme_")) {
     const auto o = analyse_extremes(t, h, call.numbers[0]);
     if (o.n_periods == 0) return std::numeric_limits<double>::quiet_NaN();

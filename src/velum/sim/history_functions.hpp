@@ -1,8 +1,9 @@
 #pragma once
 /// \file The history functions of the validation expressions (sim/validation_expression.hpp):
 /// `final`, `first`, `min`, `max`, `sum`, the period analysis (`amplitude`, `frequency`, `mean`,
-/// `t_begin`, `t_end`), `period_mean`, `half_range`, `window_mean`, `power_balance` and the
-/// oscillation from its extremes (`extreme_mean`, `extreme_amplitude`, `extreme_frequency`),
+/// `t_begin`, `t_end`), `period_mean`, `half_range`, `window_mean`, `power_balance`,
+/// `correlation` and the oscillation from its extremes (`extreme_mean`, `extreme_amplitude`,
+/// `extreme_frequency`),
 /// evaluated on a run's sampled probe histories.
 #include "velum/sim/validation_expression.hpp"
 

@@ -3,6 +3,7 @@
 #include "velum/core/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace velum::sim {
@@ -73,6 +74,29 @@ SignalStats analyse_signal(std::span<const double> t, std::span<const double> y,
   st.midrange = 0.5 * (lo + hi);
   st.amplitude = 0.5 * (hi - lo);
   return st;
+}
+
+double correlation_over(std::span<const double> t, std::span<const double> a,
+                        std::span<const double> b, double t_start) {
+  double ma = 0, mb = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_start) {
+      ma += a[k];
+      mb += b[k];
+      ++n;
+    }
+  if (n < 2) return 0.0;
+  ma /= n;
+  mb /= n;
+  double ab = 0, aa = 0, bb = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_start) {
+      ab += (a[k] - ma) * (b[k] - mb);
+      aa += (a[k] - ma) * (a[k] - ma);
+      bb += (b[k] - mb) * (b[k] - mb);
+    }
+  return ab / std::sqrt(std::max(aa * bb, 1e-300));
 }
 
 ExtremeStats analyse_extremes(std::span<const double> t_all, std::span<const double> y_all,

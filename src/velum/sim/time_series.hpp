@@ -25,6 +25,11 @@ double mean_over(std::span<const double> t, std::span<const double> y, double a,
 SignalStats analyse_signal(std::span<const double> t, std::span<const double> y,
                            double t_start = -1e300, int max_periods = 0);
 
+/// The correlation coefficient of two signals sampled at the same times t, over t >= t_start:
+/// +1 in phase, −1 in antiphase (0 with fewer than two samples there).
+double correlation_over(std::span<const double> t, std::span<const double> a,
+                        std::span<const double> b, double t_start);
+
 /// An oscillation from its extremes, as Turek & Hron (2006) define mean and amplitude.
 struct ExtremeStats {
   int n_periods = 0;      ///< minima − 1 (0: fewer than two minima or no maximum)

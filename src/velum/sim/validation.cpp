@@ -8,7 +8,6 @@
 #include "velum/sim/validation_case_file.hpp"
 #include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
-#include "velum/sim/validation_fsi.hpp"
 #include "velum/sim/validation_quick.hpp"
 #include "velum/structure/validation.hpp"
 
@@ -47,8 +46,7 @@ const std::vector<ValidationCase>& validation_cases() {
                      return measure_validation_case(validation_case_dir(name), quick);
                    }});
     };
-    add("cantilever-tip-load", "damped cantilever, tip load vs the elastica (thesis table 4.1)",
-        structure::validate_cantilever_tip_load);
+    add_data("cantilever-tip-load");
     add_data("cantilever-gravity-csm3");
     add("plate-bending-3d", "square plate clamped on one edge vs the beam and the elastica",
         structure::validate_plate_bending_3d);
@@ -73,8 +71,7 @@ const std::vector<ValidationCase>& validation_cases() {
     add("oscillating-cylinder", "cylinder oscillating in fluid at rest (Dütsch et al. 1998)",
         ibm::oscillating_cylinder);
     add_data("filament-huang2007");
-    add("two-filaments", "two side-by-side filaments: in- or out-of-phase flapping",
-        validate_two_filaments);
+    add_data("two-filaments");
     add_data("stiff-limit");
     add_data("flag-huang-sung2010");
     add_data("capsule-shear");

@@ -41,7 +41,12 @@ const config::Section& validation_case_schema() {
     value.add_string("expr").doc("its expression (sim/validation_expression.hpp)");
     auto& m = v.table_array("measure", "one measured number, judged by reference.csv");
     m.add_string("quantity").doc("its line in reference.csv");
-    m.add_string("run").doc("the run it is taken from");
+    m.add_string("run").default_value("").doc(
+        "the run it is taken from (empty: a number of the whole series, evaluated after the "
+        "variant's last run from the values its runs named, e.g. an observed order)");
+    m.add_choice("variant", {"full", "quick", "both"})
+        .default_value("both")
+        .doc("the variants that measure it (a measurement of a run: also the run's)");
     m.add_string("value").doc("its expression (sim/validation_expression.hpp)");
     m.add_string("reference")
         .default_value("")
@@ -87,9 +92,16 @@ double case_number(const config::Node& root, std::string_view key, const std::st
   return n->as_float();
 }
 
+// Whether a [[run]] or [[measure]] table belongs to the quick or full variant.
+bool in_variant(const config::Node& table, bool quick) {
+  const std::string variant = table.get<std::string>("variant");
+  return variant == "both" || (variant == "quick") == quick;
+}
+
 template <int Dim>
 void measure_run(const fs::path& dir, const config::Node& c, const config::Node& spec,
-                 const std::string& run, std::map<std::string, double, std::less<>>& values,
+                 const std::string& run, bool quick,
+                 std::map<std::string, double, std::less<>>& values,
                  std::vector<Measurement>& out) {
   Simulation<Dim> sim(c, dir);
   const fs::path work =
@@ -120,7 +132,7 @@ void measure_run(const fs::path& dir, const config::Node& c, const config::Node&
       values[v.get<std::string>("name")] =
           evaluate(v.get<std::string>("expr"), scope, v["expr"].origin());
   for (const auto& m : spec.array("measure")) {
-    if (m.get<std::string>("run") != run) continue;
+    if (m.get<std::string>("run") != run || !in_variant(m, quick)) continue;
     Measurement x =
         measured(m.get<std::string>("quantity"),
                  evaluate(m.get<std::string>("value"), scope, m["value"].origin()),
@@ -149,15 +161,13 @@ std::vector<Measurement> measure_validation_case(const fs::path& dir, bool quick
   for (const auto* table : {"value", "measure"})
     for (const auto& e : spec.array(table))
       if (const auto r = e.get<std::string>("run");
-          !(r.empty() && std::string_view(table) == "value") &&
-          std::find(names.begin(), names.end(), r) == names.end())
+          !r.empty() && std::find(names.begin(), names.end(), r) == names.end())
         e.fail("run", fmt::format("no [[run]] is named '{}'", e.get<std::string>("run")));
   std::vector<Measurement> out;
   // Named values, kept from run to run: a later run may compare with an earlier one.
   std::map<std::string, double, std::less<>> values;
   for (const auto& r : spec.array("run")) {
-    const std::string variant = r.get<std::string>("variant");
-    if (variant != "both" && (variant == "quick") != quick) continue;
+    if (!in_variant(r, quick)) continue;
     const fs::path file = dir / r.get<std::string>("case");
     const auto c =
         config::load_file(case_schema(), file,
@@ -165,9 +175,33 @@ std::vector<Measurement> measure_validation_case(const fs::path& dir, bool quick
     const std::string name = r.get<std::string>("name");
     logger("sim")->info("validate {}: run '{}'", dir.filename().string(), name);
     if (c.get<std::int64_t>("dimension") == 2)
-      measure_run<2>(dir, c, spec, name, values, out);
+      measure_run<2>(dir, c, spec, name, quick, values, out);
     else
-      measure_run<3>(dir, c, spec, name, values, out);
+      measure_run<3>(dir, c, spec, name, quick, values, out);
+  }
+  // The measurements of the whole series: from the values the runs named.
+  const std::string file = (dir / "validate.toml").string();
+  ExpressionScope scope;
+  scope.name = [&](std::string_view n) {
+    const auto it = values.find(n);
+    VELUM_CHECK(it != values.end(),
+                "{}: unknown name '{}' (a measurement of the series takes the values its runs "
+                "named)",
+                file, n);
+    return it->second;
+  };
+  scope.history = [&](const HistoryCall& call) -> double {
+    throw Error(fmt::format("{}: {}(): a measurement of the series has no run whose probes it "
+                            "could read (name its run, or a value of it)",
+                            file, call.function));
+  };
+  for (const auto& m : spec.array("measure")) {
+    if (!m.get<std::string>("run").empty() || !in_variant(m, quick)) continue;
+    out.push_back(measured(m.get<std::string>("quantity"),
+                           evaluate(m.get<std::string>("value"), scope, m["value"].origin()),
+                           "from the values of the series' runs"));
+    if (const auto ref = m.get<std::string>("reference"); !ref.empty())
+      out.back().reference = evaluate(ref, scope, m["reference"].origin());
   }
   return out;
 }

@@ -33,7 +33,8 @@ constexpr HistoryFunction kHistoryFunctions[] = {{"final", 1, 0, 0},
                                                  {"power_balance", 2, 2, 2},
                                                  {"extreme_mean", 1, 1, 1},
                                                  {"extreme_amplitude", 1, 1, 1},
-                                                 {"extreme_frequency", 1, 1, 1}};
+                                                 {"extreme_frequency", 1, 1, 1},
+                                                 {"correlation", 2, 1, 1}};
 
 // Recursive descent over the grammar of validation_expression.hpp.
 class Parser {

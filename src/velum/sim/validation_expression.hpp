@@ -24,7 +24,9 @@
 ///   did against the change of the energy E of the membrane;
 /// - `extreme_mean(COL, t0)`, `extreme_amplitude(COL, t0)`, `extreme_frequency(COL, t0)`: the
 ///   oscillation of COL for t >= t0 from its extremes, Turek & Hron's mean and amplitude
-///   (sim/time_series.hpp, analyse_extremes); not a number with fewer than two minima.
+///   (sim/time_series.hpp, analyse_extremes); not a number with fewer than two minima;
+/// - `correlation(A, B, t0)`: the correlation coefficient of A and B over t >= t0 (+1 in phase,
+///   −1 in antiphase).
 /// Evaluated in double precision in exactly the order written, so an expression reproduces the
 /// C++ it replaces bit for bit when it is written in the same order.
 #include <functional>

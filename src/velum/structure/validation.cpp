@@ -1,17 +1,13 @@
 #include "velum/structure/validation.hpp"
 
 #include "velum/core/error.hpp"
-#include "velum/structure/elastica.hpp"
 #include "velum/structure/forces/bending.hpp"
 #include "velum/structure/forces/loads.hpp"
-#include "velum/structure/integrators.hpp"
 #include "velum/structure/model.hpp"
 #include "velum/structure/static_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <fmt/format.h>
 #include <map>
 
@@ -19,142 +15,7 @@ namespace velum::structure {
 
 namespace {
 
-std::shared_ptr<const mesh::Topology<2>> line_topology(int n) {
-  std::vector<std::array<int, 2>> cells;
-  for (int i = 0; i + 1 < n; ++i) cells.push_back({i, i + 1});
-  return mesh::Topology<2>::from_cells(n, cells, {{"root", {0}}, {"tip", {n - 1}}});
-}
-
-std::vector<Vec2> line_positions(int n, double L) {
-  std::vector<Vec2> x;
-  for (int i = 0; i < n; ++i) x.push_back(Vec2{{L * i / (n - 1), 0.0}});
-  return x;
-}
-
 constexpr double inf = std::numeric_limits<double>::infinity();
-
-// Thesis table 4.1
-constexpr double tl_E = 28800.0, tl_h = 0.1, tl_b = 1.0, tl_L = 0.3, tl_mass = 23.55;
-double tl_EI() {
-  return tl_E * tl_b * tl_h * tl_h * tl_h / 12.0;
-}
-
-} // namespace
-
-void run_tip_load(TipLoadRun& run) {
-  VELUM_CHECK(run.n_nodes >= 3, "cantilever: need at least 3 nodes (got {})", run.n_nodes);
-  VELUM_CHECK(run.P > 0.0, "cantilever: tip load P = {}: expected > 0 [N]", run.P);
-  const int n = run.n_nodes;
-  Membrane<2> mem(line_topology(n), line_positions(n, tl_L));
-  mem.set_masses({MassDistribution::equal, tl_mass}); // thesis: equal masses
-  if (run.thesis_clamp) mem.pin_two_rows("root");     // nodes 0 and 1
-  Model<2> model(std::move(mem));
-  model.add("spring/linear", {{"E", tl_E}, {"h", tl_h}, {"b", tl_b}});
-  auto& bend = dynamic_cast<BendAngle&>(model.add(
-      "bend/angle",
-      {{"E", tl_E},
-       {"h", tl_h},
-       {"b", tl_b},
-       {"kb_from", std::string(run.thesis_clamp ? "cantilever" : "segment")},
-       {"energy", std::string(run.energy == BendEnergy::cosine ? "cosine" : "quadratic")}}));
-  if (!run.thesis_clamp) model.clamp_patch("root"); // (S.28)
-  const double kb = bend.stiffness().front();
-  const double mi = model.membrane().masses()[0];
-  model.add("damping/viscous", {{"gamma", 2.0 * std::sqrt(kb * mi)}}); // thesis eq. 4.2
-  model.add("load/point", {{"force", std::vector<double>{0.0, -run.P}}, {"node", n - 1.0}});
-  const double wmax = max_frequency(model);
-  const double dt = run.dt > 0.0 ? run.dt : 0.7 * 2.8 / wmax;
-  auto rk4 = make_integrator<2>("rk4");
-  std::vector<Vec2> f(static_cast<std::size_t>(n));
-  const long n_steps = static_cast<long>(std::ceil(run.t_end / dt));
-  const long check_every = std::max(1L, static_cast<long>(0.05 / dt));
-  const std::vector<Vec2> zero(static_cast<std::size_t>(n), Vec2{});
-  run.converged = false;
-  long s = 0;
-  for (; s < n_steps; ++s) {
-    rk4->step(model, dt);
-    if ((s + 1) % check_every == 0) {
-      auto& m = model.membrane();
-      model.compute_forces(m.positions(), zero, f); // static residual (no damping)
-      double r = 0.0;
-      for (const auto& v : f) r = std::max(r, norm(v));
-      if (!std::isfinite(r)) break;
-      if (r < run.residual_tol * run.P) {
-        run.converged = true;
-        ++s;
-        break;
-      }
-    }
-  }
-  run.steps = s;
-  run.dt = dt;
-  run.t_reached = static_cast<double>(s) * dt;
-  run.tip_x = model.membrane().positions().back()[0];
-  run.tip_y = model.membrane().positions().back()[1];
-}
-
-std::vector<Measurement> validate_cantilever_tip_load(bool quick) {
-  const std::vector<int> ns =
-      quick ? std::vector<int>{8, 32} : std::vector<int>{4, 8, 16, 32, 64, 128};
-  const std::vector<double> loads =
-      quick ? std::vector<double>{0.39, 11.76} : std::vector<double>{0.39, 1.96, 3.92, 7.84, 11.76};
-  const std::vector<BendEnergy> energies =
-      quick ? std::vector<BendEnergy>{BendEnergy::cosine}
-            : std::vector<BendEnergy>{BendEnergy::cosine, BendEnergy::quadratic};
-  const double EI = tl_EI(), EA = tl_E * tl_h * tl_b;
-  std::vector<Measurement> out;
-  // Returns the relative error of tip y against the extensible elastica (S.21), the reference of
-  // reference.csv, for the observed order.
-  auto add_case = [&](int n, double P, BendEnergy en, bool thesis) {
-    TipLoadRun r;
-    r.n_nodes = n;
-    r.P = P;
-    r.energy = en;
-    r.thesis_clamp = thesis;
-    run_tip_load(r);
-    const auto ext = elastica_shooting(P, tl_L, EI, EA);
-    const auto inext = elastica_elliptic(P, tl_L, EI);
-    const double alpha = P * tl_L * tl_L / EI;
-    const std::string tag = fmt::format("n={}, P={:g} N (alpha={:.3g}), {}{}", n, P, alpha,
-                                        en == BendEnergy::cosine ? "W^F" : "W^L",
-                                        thesis ? ", thesis clamp (pin_two_rows, k_b eq. 4.1)" : "");
-    const std::string note =
-        fmt::format("RK4 dt={:.3g} s, t={:.3g} s{}; vs inextensible elastica: x {:.2e}, y {:.2e}",
-                    r.dt, r.t_reached, r.converged ? "" : " NOT CONVERGED",
-                    std::abs(r.tip_x - inext.x) / inext.x, std::abs(r.tip_y - inext.y) / -inext.y);
-    out.push_back(measured("tip x, " + tag, r.tip_x, note));
-    out.push_back(measured("tip y, " + tag, r.tip_y, note));
-    out.back().usable = out[out.size() - 2].usable = r.converged;
-    return std::abs(r.tip_y - ext.y) / std::abs(ext.y);
-  };
-  // The user-level discretisation: clamp (S.28), k_b = EI/ds (S.8b).
-  for (auto en : energies)
-    for (int n : ns)
-      for (double P : loads) add_case(n, P, en, false);
-  // Large deflection: alpha = P L^2 / EI up to 5 with n >= 64.
-  const std::vector<double> alphas =
-      quick ? std::vector<double>{5.0} : std::vector<double>{1.0, 2.0, 5.0};
-  const std::vector<int> nl = quick ? std::vector<int>{64} : std::vector<int>{64, 128};
-  for (auto en : energies)
-    for (int n : nl)
-      for (double a : alphas) add_case(n, a * EI / (tl_L * tl_L), en, false);
-  // The thesis's discretisation (table 4.1): two pinned nodes with k_b of eq. 4.1.
-  const std::vector<int> nt = quick ? std::vector<int>{32} : std::vector<int>{8, 32, 128};
-  for (int n : nt) add_case(n, 3.92, BendEnergy::cosine, true);
-  // Observed order of the tip-y error at alpha = 1 (W^F) from three grids.
-  const std::vector<int> no = quick ? std::vector<int>{16, 32} : std::vector<int>{32, 64, 128};
-  std::vector<double> e;
-  const std::size_t keep = out.size();
-  for (int n : no) e.push_back(add_case(n, EI / (tl_L * tl_L), BendEnergy::cosine, false));
-  out.resize(keep); // only the order below
-  const double p = std::log2(e[e.size() - 2] / e.back());
-  out.push_back(measured(fmt::format("observed order of the tip-y error, alpha=1, W^F, n={}->{}",
-                                     no[no.size() - 2], no.back()),
-                         p, fmt::format("errors {:.3e} -> {:.3e}", e[e.size() - 2], e.back())));
-  return out;
-}
-
-namespace {
 
 struct PlateMesh {
   std::shared_ptr<const mesh::Topology<3>> topo;
@@ -321,8 +182,11 @@ std::vector<Measurement> validate_plate_bending_3d(bool quick) {
       const auto k = z.size() - 1;
       const double p = std::log2(std::abs(z[k - 1] - z[k - 2]) / std::abs(z[k] - z[k - 1]));
       const double r = std::pow(2.0, p) - 1.0;
-      add(fmt::format("{}, n->inf (Richardson, observed order {:.2f}), alpha={:g}", var.name, p,
-                      alpha),
+      out.push_back(
+          measured(fmt::format("observed order of the tip {}, {}, n=16, 32, 64, alpha={:g}",
+                               small ? "deflection" : "z", var.name, alpha),
+                   p, "log2 of the ratio of successive differences"));
+      add(fmt::format("{}, n->inf (Richardson), alpha={:g}", var.name, alpha),
           z[k] + (z[k] - z[k - 1]) / r, s[k] + (s[k] - s[k - 1]) / r,
           "extrapolated from n = 16, 32, 64 with their observed order (the free sides limit it, "
           "method S.28)");

@@ -11,36 +11,6 @@
 
 namespace velum::structure {
 
-/// Settings and result of one damped tip-loaded cantilever run (thesis table 4.1).
-struct TipLoadRun {
-  int n_nodes = 32;
-  double P = 3.92;                        ///< tip load [N], downward
-  BendEnergy energy = BendEnergy::cosine; ///< W^F or W^L
-  double dt = 0.0;                        ///< 0: 0.7 * 2.8/omega_max (RK4)
-  double t_end = 50.0;                    ///< [s], as the thesis
-  double residual_tol = 1e-7;             ///< stop once max|F_static| < tol * P
-  /// The thesis's discretisation: two pinned nodes, k_b of eq. 4.1 (S.8a); else the clamp
-  /// (S.28) with k_b = EI/ds (S.8b).
-  bool thesis_clamp = false;
-  // results
-  double tip_x = 0.0, tip_y = 0.0, t_reached = 0.0;
-  long steps = 0;
-  bool converged = false;
-};
-/// Runs the damped dynamic cantilever of thesis ch. 4.1.1 (RK4, clamp (S.28) with k_b = EI/ds,
-/// or the thesis's two pinned nodes with k_b eq. 4.1; equal masses 23.55 kg / n,
-/// gamma = 2 sqrt(k_b m_i) eq. 4.2) until steady.
-void run_tip_load(TipLoadRun& run);
-
-/// cantilever-tip-load: tip x, y (compared with the extensible elastica; the inextensible
-/// elastica's difference in the note) for P in {0.39, 1.96, 3.92, 7.84, 11.76} N, n in {4..128},
-/// both energies, and alpha = P L^2/EI in {1, 2, 5} for n >= 64, clamp (S.28) with k_b = EI/ds;
-/// the thesis's discretisation at P = 3.92 N; the observed order of the tip-y error at alpha = 1
-/// (n = 32, 64, 128). quick: n in {8, 32}, P in {0.39, 11.76} N, alpha 5 at n = 64, W^F only,
-/// the thesis's at n = 32, the order from n = 16, 32. A run that does not reach its static
-/// equilibrium gives unusable tips.
-std::vector<Measurement> validate_cantilever_tip_load(bool quick);
-
 /// One static square-plate run of plate-bending-3d: plate L = W = 1 m, E = 1e6 Pa, nu = 0.3,
 /// h = 0.05 m (D = E h^3/(12(1 - nu^2))), n x n squares of 2 triangles (one diagonal) or 4
 /// (centre node), clamped on one side (S.28; or two pinned rows), a uniform line load

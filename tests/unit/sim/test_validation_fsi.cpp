@@ -5,7 +5,6 @@
 #include "velum/sim/validation_case_file.hpp"
 #include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
-#include "velum/sim/validation_fsi.hpp"
 #include "velum/sim/validation_quick.hpp"
 
 #include <gtest/gtest.h>
@@ -57,10 +56,12 @@ TEST(ValidationFsiQuick, TwoFilamentsEightTenthsOfALengthApartFlapOutOfPhase) {
   // Velum's own result (validation/two-filaments/SOURCE.md): from an in-phase start, two
   // filaments 0.8 L apart turn out of phase by t ≈ 27 (correlation −0.73 over t = 27–32 with the
   // converged forcing; −0.95 over t = 40–60), without touching.
-  const auto rows =
-      velum::sim::judge_case("two-filaments", velum::sim::validate_two_filaments(true));
-  ASSERT_EQ(rows.size(), 2u);
+  const auto rows = velum::sim::judge_case(
+      "two-filaments",
+      velum::sim::measure_validation_case(velum::sim::validation_case_dir("two-filaments"), true));
+  ASSERT_EQ(rows.size(), 3u);
   EXPECT_LT(rows[0].value, -0.5);
-  EXPECT_EQ(velum::verdict(rows[1]), velum::Verdict::pass) << "no interpenetration";
+  EXPECT_EQ(velum::verdict(rows[1]), velum::Verdict::pass) << "the filaments keep apart";
+  EXPECT_EQ(velum::verdict(rows[2]), velum::Verdict::pass) << "no crossing edges";
   expect_matches_record(rows, "two-filaments");
 }

@@ -27,8 +27,13 @@ void expect_all_pass(const std::vector<ValidationRow>& rows) {
   EXPECT_GT(checked, 0);
 }
 
+// Cases as data: validation/<case>/validate.toml's quick runs.
+std::vector<ValidationRow> judge_data_case(const std::string& name) {
+  return sim::judge_case(name, sim::measure_validation_case(sim::validation_case_dir(name), true));
+}
+
 TEST(Validation, CantileverTipLoadQuick) {
-  const auto rows = sim::judge_case("cantilever-tip-load", validate_cantilever_tip_load(true));
+  const auto rows = judge_data_case("cantilever-tip-load");
   expect_all_pass(rows);
   // converging with n: the error at the largest table load falls from n = 8 to n = 32
   double e8 = -1, e32 = -1;
@@ -39,11 +44,6 @@ TEST(Validation, CantileverTipLoadQuick) {
   ASSERT_GT(e8, 0.0);
   ASSERT_GT(e32, 0.0);
   EXPECT_LT(e32, 0.5 * e8);
-}
-
-// Cases as data: validation/<case>/validate.toml's quick runs.
-std::vector<ValidationRow> judge_data_case(const std::string& name) {
-  return sim::judge_case(name, sim::measure_validation_case(sim::validation_case_dir(name), true));
 }
 
 TEST(Validation, CantileverGravityCsm3Quick) {
@@ -84,12 +84,6 @@ TEST(Validation, PlateBending3DQuick) {
   EXPECT_LT(std::abs(rows[9].value / rows[9].reference - 1.0),
             0.5 * std::abs(rows[8].value / rows[8].reference - 1.0))
       << rows[9].quantity;
-}
-
-TEST(Validation, TipLoadRunRejectsBadInput) {
-  TipLoadRun r;
-  r.P = -1.0;
-  EXPECT_THROW(run_tip_load(r), Error);
 }
 
 } // namespace
