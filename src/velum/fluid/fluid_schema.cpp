@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 namespace velum::fluid {
 
 namespace {
@@ -63,6 +65,17 @@ config::Section fluid_schema() {
       .optional()
       .unit("m/s")
       .doc("uniform initial velocity");
+  auto& bump = s.section("initial_perturbation",
+                         "A Gaussian bump added to the initial velocity, v exp(−|x − centre|² / "
+                         "radius²): a transverse one behind a bluff body starts its shedding "
+                         "early (validation/cylinder-re100)");
+  bump.add_float_array("velocity")
+      .length(2, 3)
+      .optional()
+      .unit("m/s")
+      .doc("its peak velocity v (absent: no perturbation)");
+  bump.add_float_array("centre").length(2, 3).optional().unit("m").doc("its centre");
+  bump.add_float("radius").greater_than(0).default_value(1.0).unit("m").doc("its 1/e radius");
   s.add_float_array("body_force")
       .length(2, 3)
       .optional()
@@ -217,15 +230,29 @@ FluidParams fluid_params_from_config(const config::Node& fluid) {
 }
 
 template <int Dim>
-Vec<Dim> initial_velocity_from_config(const config::Node& fluid) {
-  return fluid.has("initial_velocity") ? vec_of<Dim>(fluid, "initial_velocity") : Vec<Dim>{};
+std::function<Vec<Dim>(const Vec<Dim>&)> initial_velocity_from_config(const config::Node& fluid) {
+  const Vec<Dim> u0 =
+      fluid.has("initial_velocity") ? vec_of<Dim>(fluid, "initial_velocity") : Vec<Dim>{};
+  const config::Node& bump = fluid["initial_perturbation"];
+  if (!bump.has("velocity")) return [u0](const Vec<Dim>&) { return u0; };
+  if (!bump.has("centre")) bump.fail("velocity", "a perturbation needs its centre = [x, y(, z)]");
+  const Vec<Dim> v = vec_of<Dim>(bump, "velocity"), c = vec_of<Dim>(bump, "centre");
+  const double r = bump.get<double>("radius");
+  return [u0, v, c, r](const Vec<Dim>& x) {
+    double r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) r2 += (x[d] - c[d]) * (x[d] - c[d]);
+    const double g = std::exp(-r2 / (r * r));
+    Vec<Dim> u;
+    for (int d = 0; d < Dim; ++d) u[d] = u0[d] + v[d] * g;
+    return u;
+  };
 }
 
 template GridSpec<2> grid_from_config<2>(const config::Node&);
 template GridSpec<3> grid_from_config<3>(const config::Node&);
 template FluidParams fluid_params_from_config<2>(const config::Node&);
 template FluidParams fluid_params_from_config<3>(const config::Node&);
-template Vec<2> initial_velocity_from_config<2>(const config::Node&);
-template Vec<3> initial_velocity_from_config<3>(const config::Node&);
+template std::function<Vec<2>(const Vec<2>&)> initial_velocity_from_config<2>(const config::Node&);
+template std::function<Vec<3>(const Vec<3>&)> initial_velocity_from_config<3>(const config::Node&);
 
 } // namespace velum::fluid

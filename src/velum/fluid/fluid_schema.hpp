@@ -6,6 +6,8 @@
 #include "velum/fluid/grid.hpp"
 #include "velum/fluid/navier_stokes.hpp"
 
+#include <functional>
+
 namespace velum::fluid {
 
 /// The `[fluid]` table. A case without fluid.grid.cells has no fluid.
@@ -29,8 +31,10 @@ GridSpec<Dim> grid_from_config(const config::Node& fluid);
 template <int Dim>
 FluidParams fluid_params_from_config(const config::Node& fluid);
 
-/// Uniform initial velocity `[fluid] initial_velocity` (Dim components).
+/// The initial velocity field: the uniform `[fluid] initial_velocity` (Dim components, default
+/// 0) plus, where `[fluid.initial_perturbation]` gives a velocity v, the Gaussian bump
+/// v exp(−|x − centre|² / radius²).
 template <int Dim>
-Vec<Dim> initial_velocity_from_config(const config::Node& fluid);
+std::function<Vec<Dim>(const Vec<Dim>&)> initial_velocity_from_config(const config::Node& fluid);
 
 } // namespace velum::fluid

@@ -2,6 +2,7 @@
 
 #include "velum/core/error.hpp"
 #include "velum/core/log.hpp"
+#include "velum/ibm/force_history.hpp"
 #include "velum/ibm/forced_step.hpp"
 #include "velum/ibm/rigid_body.hpp"
 #include "velum/mesh/generators.hpp"
@@ -110,64 +111,10 @@ BodyLoad<Dim> timed_step(fluid::NavierStokes<Dim>& ns, DirectForcing<Dim>& forci
   return body.load(forcing, markers, ns.params().density, t.old_time, t.new_time);
 }
 
-// Whole lift periods between the first and last upward zero crossing of cl − mean in [t0, end].
-struct PeriodStats {
-  double cd_mean = 0, cl_amp = 0, st = 0;
-  int periods = 0;
-};
-
-PeriodStats period_stats(const std::vector<double>& t, const std::vector<double>& cd,
-                         const std::vector<double>& cl, double t0) {
-  PeriodStats s;
-  std::size_t i0 = 0;
-  while (i0 < t.size() && t[i0] < t0) ++i0;
-  if (t.size() - i0 < 3) return s;
-  double mean = 0.0;
-  for (std::size_t i = i0; i < t.size(); ++i) mean += cl[i];
-  mean /= static_cast<double>(t.size() - i0);
-  std::vector<double> up;
-  std::vector<std::size_t> up_i;
-  for (std::size_t i = i0 + 1; i < t.size(); ++i)
-    if (cl[i - 1] - mean < 0.0 && cl[i] - mean >= 0.0) {
-      const double a = cl[i - 1] - mean, b = cl[i] - mean;
-      up.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-a) / (b - a));
-      up_i.push_back(i);
-    }
-  std::size_t ia = i0, ib = t.size();
-  if (up.size() >= 3) {
-    s.periods = static_cast<int>(up.size()) - 1;
-    s.st = s.periods / (up.back() - up.front());
-    ia = up_i.front();
-    ib = up_i.back();
-  }
-  double sum = 0.0, tw = 0.0, lo = 1e300, hi = -1e300;
-  for (std::size_t i = std::max<std::size_t>(ia, 1); i < ib; ++i) {
-    const double w = t[i] - t[i - 1];
-    sum += cd[i] * w;
-    tw += w;
-    lo = std::min(lo, cl[i]);
-    hi = std::max(hi, cl[i]);
-  }
-  s.cd_mean = tw > 0.0 ? sum / tw : cd.back();
-  s.cl_amp = 0.5 * (hi - lo);
-  return s;
-}
-
 double value_at(const std::vector<double>& t, const std::vector<double>& v, double when) {
   for (std::size_t i = t.size(); i-- > 0;)
     if (t[i] <= when) return v[i];
   return v.empty() ? 0.0 : v.front();
-}
-
-double mean_after(const std::vector<double>& t, const std::vector<double>& v, double from) {
-  double s = 0.0;
-  int n = 0;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= from) {
-      s += v[i];
-      ++n;
-    }
-  return n > 0 ? s / n : 0.0;
 }
 
 } // namespace
@@ -215,7 +162,7 @@ CylinderResult cylinder_run(const CylinderParams& p) {
   r.slip_predictor = forcing.stats().slip_predictor;
   r.slip_forced = forcing.stats().slip_forced;
   const double t_avg = p.average_from > 0.0 ? p.average_from : 0.9 * p.t_end;
-  const PeriodStats ps = period_stats(r.t, r.cd, r.cl, t_avg);
+  const SheddingStats ps = shedding_stats(r.t, r.cd, r.cl, t_avg);
   r.cd_mean = ps.cd_mean;
   r.cl_amplitude = ps.cl_amp;
   r.strouhal = ps.st;
@@ -263,7 +210,7 @@ SphereResult sphere_run(const SphereParams& p) {
     }
   }
   r.steps = ns.step_count();
-  r.cd_final = mean_after(r.t, r.cd, p.t_end - 1.0);
+  r.cd_final = mean_from(r.t, r.cd, p.t_end - 1.0);
   r.cd_drift = std::abs(r.cd.back() - value_at(r.t, r.cd, p.t_end - 5.0));
   r.wake_length = wake_length(ns, p.downstream - 1.0);
   r.slip = max_slip(forcing, markers);
@@ -334,39 +281,20 @@ OscillatingResult oscillating_run(const OscillatingParams& p) {
     }
   }
   r.steps = ns.step_count();
-  // Morison fit over the last two cycles: Cd = −C_d u|u| − C_i (2V/D) a (U = D = ρ = 1),
-  // u, a the body's velocity and acceleration: 2x2 normal equations.
-  const double vol = body.enclosed_volume();
-  double s11 = 0, s12 = 0, s22 = 0, b1 = 0, b2 = 0;
-  std::vector<std::pair<double, double>> basis;
+  // Morison fit over the last two cycles (force_history.hpp), u and a the body's prescribed
+  // velocity and acceleration at the samples.
   const double t_fit = t_end - std::min(2.0, p.cycles - 1.0) * period;
+  std::vector<double> u(r.t.size()), a(r.t.size());
   for (std::size_t i = 0; i < r.t.size(); ++i) {
-    if (r.t[i] < t_fit) continue;
-    const double u = body.velocity(r.t[i])[0], a = body.acceleration(r.t[i])[0];
-    const double x1 = -u * std::abs(u), x2 = -2.0 * vol * a;
-    s11 += x1 * x1;
-    s12 += x1 * x2;
-    s22 += x2 * x2;
-    b1 += x1 * r.cd[i];
-    b2 += x2 * r.cd[i];
-    if (r.t[i] > t_end - period) r.peak_cd = std::max(r.peak_cd, std::abs(r.cd[i]));
+    u[i] = body.velocity(r.t[i])[0];
+    a[i] = body.acceleration(r.t[i])[0];
+    if (r.t[i] >= t_fit && r.t[i] > t_end - period)
+      r.peak_cd = std::max(r.peak_cd, std::abs(r.cd[i]));
   }
-  const double det = s11 * s22 - s12 * s12;
-  if (det > 0.0) {
-    r.morison_cd = (b1 * s22 - b2 * s12) / det;
-    r.morison_ci = (s11 * b2 - s12 * b1) / det;
-    double res = 0.0;
-    int cnt = 0;
-    for (std::size_t i = 0; i < r.t.size(); ++i) {
-      if (r.t[i] < t_fit) continue;
-      const double u = body.velocity(r.t[i])[0], a = body.acceleration(r.t[i])[0];
-      const double e =
-          r.cd[i] - (r.morison_cd * (-u * std::abs(u)) + r.morison_ci * (-2.0 * vol * a));
-      res += e * e;
-      ++cnt;
-    }
-    r.fit_rms = std::sqrt(res / std::max(cnt, 1));
-  }
+  const MorisonFit fit = morison_fit(r.t, r.cd, u, a, body.enclosed_volume(), t_fit);
+  r.morison_cd = fit.cd;
+  r.morison_ci = fit.ci;
+  r.fit_rms = fit.rms;
   r.wall_seconds = seconds_since(t_start);
   return r;
 }
@@ -450,73 +378,6 @@ std::vector<Measurement> cylinder_re40(bool quick) {
   if (!quick) m.push_back(measured("no-slip max|U - I u|/U, this run (retracted, MDF 8)", r.slip));
   for (auto& ns : no_slip_measurements(quick, quick ? r.slip : -1.0)) m.push_back(std::move(ns));
   return m;
-}
-
-std::vector<Measurement> cylinder_re100(bool quick) {
-  CylinderParams p;
-  p.re = 100.0;
-  p.perturbation = 0.5;
-  if (quick) { // mean Cd 1.607, Cl amplitude 0.300, St 0.1685
-    p.d_over_h = 10;
-    p.upstream = 6.0;
-    p.downstream = 14.0;
-    p.half_width = 6.0;
-    p.t_end = 60.0;
-    p.average_from = 35.0;
-  } else {
-    // Blockage 1/32 and the inflow 16 D upstream (Wu & Shu: 20 D): with 8 D upstream the
-    // inflow face raises St to 0.171 and Cd by 3 % at either blockage (SOURCE.md). The
-    // shedding is saturated from t ≈ 30: windows 40-70 and 60-100 agree to 1e-4.
-    p.d_over_h = 20;
-    p.upstream = 16.0;
-    p.downstream = 15.0;
-    p.half_width = 16.0;
-    p.t_end = 70.0;
-    p.average_from = 40.0;
-    full_forcing(p.forcing, p.retraction);
-  }
-  const CylinderResult r = cylinder_run(p);
-  const std::string tag = fmt::format(" (D/h = {})", p.d_over_h);
-  return {measured("mean Cd" + tag, r.cd_mean), measured("Cl amplitude" + tag, r.cl_amplitude),
-          measured("St" + tag, r.strouhal)};
-}
-
-std::vector<Measurement> sphere_re100(bool quick) {
-  SphereParams p;
-  if (quick) { // Cd 1.416 (blockage 4.9 %, 2 D upstream)
-    p.d_over_h = 8;
-    p.upstream = 2.0;
-    p.downstream = 4.0;
-    p.half_width = 2.0;
-    p.t_end = 8.0;
-  } else { // blockage 2.2 %; Cd 1.1345 (without retraction 1.226; SOURCE.md)
-    p.d_over_h = 12;
-    p.upstream = 3.0;
-    p.downstream = 5.0;
-    p.half_width = 3.0;
-    p.t_end = 10.0;
-    full_forcing(p.forcing, p.retraction);
-    p.forcing.mdf_relaxation = 1.0; // 3D markers at sqrt(A) < h: λ_max of I S can exceed 1
-  }
-  const SphereResult r = sphere_run(p);
-  return {measured(fmt::format("Cd (D/h = {})", p.d_over_h), r.cd_final)};
-}
-
-std::vector<Measurement> oscillating_cylinder(bool quick) {
-  OscillatingParams p;
-  if (quick) { // C_d 3.27, C_i 1.86
-    p.d_over_h = 10;
-    p.half_width = 4.0;
-    p.cycles = 3.0;
-  } else { // C_d 2.089, C_i 1.517 (SOURCE.md; MDF 2 without retraction: 2.28, 1.65)
-    p.d_over_h = 20;
-    p.half_width = 6.0;
-    p.cycles = 6.0;
-    full_forcing(p.forcing, p.retraction);
-  }
-  const OscillatingResult r = oscillating_run(p);
-  return {measured(fmt::format("Morison C_d (D/h = {})", p.d_over_h), r.morison_cd),
-          measured(fmt::format("Morison C_i (D/h = {})", p.d_over_h), r.morison_ci)};
 }
 
 } // namespace velum::ibm

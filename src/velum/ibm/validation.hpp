@@ -1,7 +1,7 @@
 #pragma once
-/// \file Rigid-body validation cases of the immersed-boundary method (validation/<case>/SOURCE.md)
-/// as functions for `velum validate` and for the quick unit tests. Non-dimensional units:
-/// D = 1, U = 1, ρ_f = 1, ν = 1/Re.
+/// \file Rigid-body runs of the immersed-boundary method (validation/<case>/SOURCE.md) for the
+/// parameter studies (bench/ibm_study.cpp), the tests and the measurements of cylinder-re40.
+/// Non-dimensional units: D = 1, U = 1, ρ_f = 1, ν = 1/Re.
 #include "velum/core/validation_row.hpp"
 #include "velum/ibm/forcing.hpp"
 
@@ -105,13 +105,12 @@ struct OscillatingResult {
 
 OscillatingResult oscillating_run(const OscillatingParams& p);
 
-/// The measurements of each case (validation/<case>/SOURCE.md), judged against
-/// validation/<case>/reference.csv by `velum validate`. Full: at the published band's
+/// The measurements of cylinder-re40 (validation/cylinder-re40/SOURCE.md), judged against
+/// validation/cylinder-re40/reference.csv by `velum validate`. Full: at the published band's
 /// resolution; quick: a coarse variant in seconds (its literature comparisons are reported and
 /// `velum validate --quick` compares them with their recorded values; its bounds are checked).
+/// cylinder-re100, sphere-re100 and oscillating-cylinder are cases as data (their
+/// validate.toml); the runs above serve the parameter studies (bench/ibm_study.cpp) and tests.
 std::vector<Measurement> cylinder_re40(bool quick);
-std::vector<Measurement> cylinder_re100(bool quick);
-std::vector<Measurement> sphere_re100(bool quick);
-std::vector<Measurement> oscillating_cylinder(bool quick);
 
 } // namespace velum::ibm

@@ -221,13 +221,14 @@ config::Section build() {
   probe.add_string("membrane").default_value("").doc("membrane name (default: the first)");
   probe.add_string("body").default_value("").doc(
       "rigid-body name instead of a membrane: quantity hydro_force, force_coefficient, "
-      "hydro_moment, position or velocity (of the body's centre)");
+      "hydro_moment, position, velocity or acceleration (of the body's centre), or "
+      "enclosed_volume (of a closed mesh; 2D: area per unit span; one column, the probe's name)");
   probe
       .add_choice("quantity",
                   {"position", "displacement", "velocity", "kinetic_energy", "potential_energy",
                    "total_energy", "hydro_force", "force_coefficient", "hydro_moment",
                    "hydro_power", "hydro_work", "fluid_velocity", "fluid_pressure", "self_contact",
-                   "slip", "membrane_gap", "shape"})
+                   "slip", "membrane_gap", "shape", "acceleration", "enclosed_volume"})
       .doc("what to record; force_coefficient = 2 F / (ρ_f U² L_ref) of the hydrodynamic force; "
            "hydro_moment (bodies) = the fluid's moment about the body's centre (z in 2D); "
            "hydro_work = the fluid's work on the membrane since t = 0, Σ F·Δx per step (equals "

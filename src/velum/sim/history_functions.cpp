@@ -1,5 +1,6 @@
 #include "velum/sim/history_functions.hpp"
 
+#include "velum/ibm/force_history.hpp"
 #include "velum/sim/time_series.hpp"
 
 #include <algorithm>
@@ -41,6 +42,18 @@ double history_function(const HistoryCall& call, const std::vector<double>& t,
       emax = std::max(emax, E[k]);
     }
     return balance / std::max(emax - emin, 1e-300);
+  }
+  // The immersed-body validations' statistics (ibm/force_history.hpp).
+  if (fn == "shedding_mean" || fn == "shedding_amplitude" || fn == "shedding_frequency") {
+    const auto& cl = fn == "shedding_mean" ? column(call.columns[1]) : h;
+    const ibm::SheddingStats s = ibm::shedding_stats(t, h, cl, call.numbers[0]);
+    return fn == "shedding_mean" ? s.cd_mean : fn == "shedding_amplitude" ? s.cl_amp : s.st;
+  }
+  if (fn == "sample_mean") return ibm::mean_from(t, h, call.numbers[0]);
+  if (fn == "morison_cd" || fn == "morison_ci") {
+    const ibm::MorisonFit f = ibm::morison_fit(
+        t, h, column(call.columns[1]), column(call.columns[2]), call.numbers[1], call.numbers[0]);
+    return fn == "morison_cd" ? f.cd : f.ci;
   }
   const int periods = call.numbers.size() > 1 ? static_cast<int>(call.numbers[1]) : 0;
   if (fn == "period_mean") {

@@ -1,8 +1,9 @@
 #pragma once
 /// \file The history functions of the validation expressions (sim/validation_expression.hpp):
 /// `final`, `first`, `min`, `max`, `sum`, the period analysis (`amplitude`, `frequency`, `mean`,
-/// `t_begin`, `t_end`), `period_mean`, `half_range`, `window_mean` and `power_balance`, evaluated on a run's
-/// sampled probe histories.
+/// `t_begin`, `t_end`), `period_mean`, `half_range`, `window_mean`, `power_balance` and the
+/// immersed-body statistics (`shedding_mean`, `shedding_amplitude`, `shedding_frequency`,
+/// `sample_mean`, `morison_cd`, `morison_ci`), evaluated on a run's sampled probe histories.
 #include "velum/sim/validation_expression.hpp"
 
 #include <functional>

@@ -102,11 +102,19 @@ void push(const Vec<Dim>& v, Row& row) {
   for (int d = 0; d < Dim; ++d) row.push_back(v[d]);
 }
 
-// force_coefficient: 2 / (ρ_f U² L_ref) of the hydrodynamic force.
+// force_coefficient: 2 F / (ρ_f U² L_ref) of the hydrodynamic force.
 template <int Dim>
 void coefficient_scale(const config::Node& p, const ProbeTargets<Dim>& tg, ProbeSpec& s) {
   const double U = p.get<double>("reference_speed");
-  s.scale = 2.0 / (tg.fluid_density * U * U * p.get<double>("reference_length"));
+  s.coefficient_of = tg.fluid_density * U * U * p.get<double>("reference_length");
+}
+
+// The force F, or 2 F / (ρ_f U² L_ref) for force_coefficient, computed as
+// ibm::force_coefficient does (the C++ validations' coefficient, to the last digit).
+template <int Dim>
+void push_force(const Vec<Dim>& f, const ProbeSpec& p, Row& row) {
+  for (int d = 0; d < Dim; ++d)
+    row.push_back(p.coefficient_of > 0.0 ? 2.0 * f[d] / p.coefficient_of : f[d]);
 }
 
 // Distance from point p to segment [a, b].
@@ -169,7 +177,7 @@ void sample_hydro_force(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& ro
   const auto& ext = setup_of(at, p).model().external_forces();
   const auto& con = contact_of(at, p);
   for (std::size_t i = 0; i < ext.size(); ++i) f += ext[i] - con[i];
-  for (int d = 0; d < Dim; ++d) row.push_back(f[d] * p.scale);
+  push_force(f, p, row);
 }
 
 // The equivalent ellipse / ellipsoid of the enclosed region, method mesh.md (M.3)–(M.6), and
@@ -368,10 +376,10 @@ const std::vector<Quantity<Dim>>& quantities() {
   return table;
 }
 
-// The fluid's load on the probe's body over the last step (I.12), scaled (hydro_force: 1).
+// The fluid's load on the probe's body over the last step (I.12), or its coefficient.
 template <int Dim>
 void sample_body_force(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
-  push(at.coupling->body_loads()[static_cast<std::size_t>(p.body)].force * p.scale, row);
+  push_force(at.coupling->body_loads()[static_cast<std::size_t>(p.body)].force, p, row);
 }
 
 // The quantities of rigid bodies, in the order their message lists them.
@@ -394,6 +402,17 @@ const std::vector<BodyQuantity<Dim>>& body_quantities() {
       {"velocity", axes<Dim>(),
        [](const Sources& at, const ProbeSpec& p, Row& row) {
          push(at.bodies[static_cast<std::size_t>(p.body)].body.velocity(at.time), row);
+       }},
+      {"acceleration", axes<Dim>(),
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         push(at.bodies[static_cast<std::size_t>(p.body)].body.acceleration(at.time), row);
+       }},
+      // The volume (2D: area per unit span) the closed mesh encloses, that of the internal-fluid
+      // term (I.12): a constant column, for the Morison fit's inertia term.
+      {"enclosed_volume",
+       {},
+       [](const Sources& at, const ProbeSpec& p, Row& row) {
+         row.push_back(at.bodies[static_cast<std::size_t>(p.body)].body.enclosed_volume());
        }},
   };
   return table;

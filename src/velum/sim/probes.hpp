@@ -28,7 +28,7 @@ struct ProbeSpec {
   std::string quantity;          ///< position | displacement | velocity | *_energy | fluid_*
   std::vector<int> nodes;        ///< nodes averaged (one node or a patch)
   std::array<double, 3> point{}; ///< fluid probes (quantity fluid_*): the sampled point
-  double scale = 1.0;            ///< force_coefficient: 2 / (ρ_f U² L_ref)
+  double coefficient_of = 0.0;   ///< force_coefficient: ρ_f U² L_ref (0: the force itself)
   double radius = 0.0;           ///< self_contact: rest separation of non-adjacent parts
 };
 

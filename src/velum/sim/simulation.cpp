@@ -74,8 +74,7 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
     fluid_density_ = fp.density;
     if (build == Build::run) {
       fluid_ = std::make_unique<fluid::NavierStokes<Dim>>(grid_, fp);
-      const Vec<Dim> u0 = fluid::initial_velocity_from_config<Dim>(fl);
-      fluid_->set_initial([u0](const Vec<Dim>&) { return u0; });
+      fluid_->set_initial(fluid::initial_velocity_from_config<Dim>(fl));
     }
   } else if (tables.empty()) {
     c.fail("membrane", "the case has neither a [[membrane]] nor a fluid grid (fluid.grid.cells)");

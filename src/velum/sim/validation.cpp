@@ -70,11 +70,9 @@ const std::vector<ValidationCase>& validation_cases() {
         [](bool quick) { return fluid::validation::run_case("lid-driven-cavity", quick); });
     add("cylinder-re40", "steady flow past a fixed cylinder, Re = 40: Cd and wake length",
         ibm::cylinder_re40);
-    add("cylinder-re100", "vortex shedding behind a cylinder, Re = 100: Cd, Cl, St",
-        ibm::cylinder_re100);
-    add("sphere-re100", "steady flow past a sphere, Re = 100 (3D): Cd", ibm::sphere_re100);
-    add("oscillating-cylinder", "cylinder oscillating in fluid at rest (Dütsch et al. 1998)",
-        ibm::oscillating_cylinder);
+    add_data("cylinder-re100");
+    add_data("sphere-re100");
+    add_data("oscillating-cylinder");
     add_data("filament-huang2007");
     add("two-filaments", "two side-by-side filaments: in- or out-of-phase flapping",
         validate_two_filaments);

@@ -17,12 +17,21 @@ struct HistoryFunction {
   std::string_view name;
   int columns, min_numbers, max_numbers;
 };
+// New functions go at the end, one a line (the layout is kept by hand).
+// clang-format off
 constexpr HistoryFunction kHistoryFunctions[] = {
     {"final", 1, 0, 0},       {"first", 1, 0, 0},        {"min", 1, 0, 0},
     {"max", 1, 0, 0},         {"sum", 1, 0, 0},          {"amplitude", 1, 1, 2},
     {"frequency", 1, 1, 2},   {"mean", 1, 1, 2},         {"t_begin", 1, 1, 2},
     {"t_end", 1, 1, 2},       {"period_mean", 2, 1, 2},  {"half_range", 1, 2, 2},
-    {"window_mean", 1, 2, 2}, {"power_balance", 2, 2, 2}};
+    {"window_mean", 1, 2, 2}, {"power_balance", 2, 2, 2},
+    {"shedding_mean", 2, 1, 1},
+    {"shedding_amplitude", 1, 1, 1},
+    {"shedding_frequency", 1, 1, 1},
+    {"sample_mean", 1, 1, 1},
+    {"morison_cd", 3, 2, 2},
+    {"morison_ci", 3, 2, 2}};
+// clang-format on
 
 // Recursive descent over the grammar of validation_expression.hpp.
 class Parser {

@@ -20,7 +20,14 @@
 ///   between samples);
 /// - `power_balance(W, E, t0, t1)`: max |(W − W_0) − (E − E_0)| over the samples from the first
 ///   at t >= t0 (index 0) to t1, relative to the swing max E − min E there: the work W the fluid
-///   did against the change of the energy E of the membrane.
+///   did against the change of the energy E of the membrane;
+/// - the immersed-body validations' statistics (ibm/force_history.hpp), from the first sample
+///   at t >= t0: `shedding_mean(CD, CL, t0)`, `shedding_amplitude(CL, t0)`,
+///   `shedding_frequency(CL, t0)`: the whole periods between upward crossings of the plain mean
+///   of CL, the step-weighted mean of CD over them, CL's half peak-to-peak and frequency there;
+///   `sample_mean(COL, t0)`: the plain mean of the samples; `morison_cd(CD, U, A, t0, V)`,
+///   `morison_ci(CD, U, A, t0, V)`: the least-squares Morison fit CD = −C_d U|U| − C_i 2 V A of
+///   a body of volume V (D = U = ρ = 1) moving with velocity U and acceleration A.
 /// Evaluated in double precision in exactly the order written, so an expression reproduces the
 /// C++ it replaces bit for bit when it is written in the same order.
 #include <functional>

@@ -183,3 +183,52 @@ TEST(Bodies, FftPlanningKeysReachTheFluidParameters) {
                                      base + "[fluid.fft]\nrigor = \"patient\"\n", "patient");
   EXPECT_EQ(fluid::fluid_params_from_config<2>(q["fluid"]).fft.rigor, fluid::FftRigor::patient);
 }
+
+TEST(Bodies, AccelerationAndEnclosedVolumeProbesAreThoseOfTheBody) {
+  // The Morison fit of validation/oscillating-cylinder reads the prescribed acceleration and the
+  // enclosed volume (the 35-gon's area) from probes: they are the body's own, sample by sample.
+  std::string text = test::rigid_body_case("{ kind = \"oscillating\", direction = [1.0, 0.0], "
+                                           "amplitude = 0.8, frequency = 0.2, phase = 0.5 }");
+  text += "[[probe]]\nname = \"acc\"\nbody = \"cyl\"\nquantity = \"acceleration\"\n"
+          "[[probe]]\nname = \"vol\"\nbody = \"cyl\"\nquantity = \"enclosed_volume\"\n";
+  const auto c = config::load_string(sim::case_schema(), text, "oscillating");
+  sim::Simulation<2> s(c, ".");
+  s.run(test::temp_dir("bodies_acceleration"));
+  const auto& body = s.bodies()[0].body;
+  const auto& t = s.history("time");
+  const auto& ax = s.history("acc.x");
+  const auto& vol = s.history("vol");
+  ASSERT_EQ(ax.size(), t.size());
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_EQ(ax[k], body.acceleration(t[k])[0]);
+    EXPECT_EQ(s.history("acc.y")[k], 0.0);
+    EXPECT_EQ(vol[k], body.enclosed_volume());
+  }
+  EXPECT_NEAR(vol[0], 0.5 * 35 * 0.25 * std::sin(2.0 * M_PI / 35), 1e-14); // the polygon's area
+  EXPECT_GT(std::abs(ax[5]), 0.1);
+}
+
+TEST(Bodies, TheInitialPerturbationIsAGaussianBumpOnTheUniformVelocity) {
+  // [fluid.initial_perturbation] (validation/cylinder-re100): u0 + v exp(−|x − c|²/r²).
+  const std::string base = "dimension = 2\n[run]\nend_time = 0.1\ndt = 0.01\n[fluid]\nnu = 0.01\n"
+                           "initial_velocity = [1.0, 0.0]\n"
+                           "grid = { cells = [16, 16], length = [4.0, 4.0] }\n";
+  const auto plain = config::load_string(sim::case_schema(), base, "plain");
+  const auto u0 = fluid::initial_velocity_from_config<2>(plain["fluid"]);
+  EXPECT_EQ(u0(Vec2{{1.5, 0.0}})[0], 1.0);
+  EXPECT_EQ(u0(Vec2{{1.5, 0.0}})[1], 0.0);
+  const auto c = config::load_string(
+      sim::case_schema(),
+      base +
+          "initial_perturbation = { velocity = [0.0, 0.5], centre = [1.5, 0.0], radius = 2.0 }\n",
+      "bump");
+  const auto u = fluid::initial_velocity_from_config<2>(c["fluid"]);
+  EXPECT_EQ(u(Vec2{{1.5, 0.0}})[1], 0.5);
+  EXPECT_EQ(u(Vec2{{3.5, 0.0}})[0], 1.0);
+  EXPECT_NEAR(u(Vec2{{3.5, 0.0}})[1], 0.5 * std::exp(-1.0), 1e-15); // one radius away: 1/e
+  const auto no_centre = config::load_string(
+      sim::case_schema(), base + "initial_perturbation = { velocity = [0.0, 0.5] }\n", "nc");
+  const std::string msg =
+      test::error_of([&] { (void)fluid::initial_velocity_from_config<2>(no_centre["fluid"]); });
+  EXPECT_NE(msg.find("centre"), std::string::npos) << msg;
+}

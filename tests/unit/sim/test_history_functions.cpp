@@ -68,3 +68,43 @@ TEST(HistoryFunctions, PowerBalanceIsExactWhereTheWorkEqualsTheEnergyChange) {
   }
   EXPECT_NEAR(s.call("power_balance", {"W", "E"}, {10.0, 15.0}), 1.25 / (emax - emin), 1e-4);
 }
+
+TEST(HistoryFunctions, SheddingStatisticsOfASineAndItsDoubleFrequencyDrag) {
+  // Cl = 0.3 sin(2π 0.2 t), Cd = 1.4 + 0.01 cos(4π 0.2 t): whole lift periods after t = 10,
+  // between upward crossings of Cl's mean.
+  Signals s;
+  for (int k = 0; k <= 20000; ++k) {
+    const double t = 2e-3 * k;
+    s.t.push_back(t);
+    s.col["cl"].push_back(0.3 * std::sin(2.0 * M_PI * 0.2 * t));
+    s.col["cd"].push_back(1.4 + 0.01 * std::cos(4.0 * M_PI * 0.2 * t));
+  }
+  EXPECT_NEAR(s.call("shedding_frequency", {"cl"}, {10.0}), 0.2, 1e-6);
+  EXPECT_NEAR(s.call("shedding_amplitude", {"cl"}, {10.0}), 0.3, 1e-6);
+  EXPECT_NEAR(s.call("shedding_mean", {"cd", "cl"}, {10.0}), 1.4, 1e-5);
+  // The plain mean of the samples from t = 10: 1.4 plus the part period that is left over.
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < s.t.size(); ++k)
+    if (s.t[k] >= 10.0) {
+      sum += s.col["cd"][k];
+      ++n;
+    }
+  EXPECT_DOUBLE_EQ(s.call("sample_mean", {"cd"}, {10.0}), sum / n);
+}
+
+TEST(HistoryFunctions, TheMorisonFitRecoversItsCoefficients) {
+  // A body x = −A sin(ωt): Cd built from C_d = 2.1, C_i = 1.5 exactly, V = π/4; the fit over
+  // t >= 5 gives them back.
+  Signals s;
+  const double w = 2.0 * M_PI * 0.2, A = 5.0 / (2.0 * M_PI), V = M_PI / 4.0;
+  for (int k = 0; k <= 3000; ++k) {
+    const double t = 1e-2 * k, u = -A * w * std::cos(w * t), a = A * w * w * std::sin(w * t);
+    s.t.push_back(t);
+    s.col["u"].push_back(u);
+    s.col["a"].push_back(a);
+    s.col["cd"].push_back(-2.1 * u * std::abs(u) - 1.5 * 2.0 * V * a);
+  }
+  EXPECT_NEAR(s.call("morison_cd", {"cd", "u", "a"}, {5.0, V}), 2.1, 1e-12);
+  EXPECT_NEAR(s.call("morison_ci", {"cd", "u", "a"}, {5.0, V}), 1.5, 1e-12);
+}

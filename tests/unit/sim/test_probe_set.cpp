@@ -93,7 +93,7 @@ point = [0.25, 0.5]
   EXPECT_EQ(cols, expected);
 }
 
-TEST(ProbeSet, TheForceCoefficientScaleIsTwoOverRhoUSquaredL) {
+TEST(ProbeSet, TheForceCoefficientDividesTwoFByRhoUSquaredL) {
   const auto c = config::load_string(sim::case_schema(), ring_case(R"(
 [[probe]]
 quantity = "force_coefficient"
@@ -103,7 +103,8 @@ reference_length = 0.5
                                      "ring.toml");
   sim::Simulation<2> s(c, ".", sim::Build::check);
   ASSERT_EQ(s.probes().size(), 1u);
-  EXPECT_EQ(s.probes()[0].scale, 2.0 / (2.0 * 2.0 * 2.0 * 0.5));
+  // 2 F / (ρ U² L), as ibm::force_coefficient computes it (ρ = 2).
+  EXPECT_EQ(s.probes()[0].coefficient_of, 2.0 * 2.0 * 2.0 * 0.5);
 }
 
 TEST(ProbeSet, AQuantityOfTheWrongTargetIsRefusedAtItsKey) {
@@ -136,7 +137,7 @@ quantity = "total_energy"
                           "cyl.toml");
   const std::string e = test::error_of([&] { sim::Simulation<2> s(c, ".", sim::Build::check); });
   EXPECT_NE(e.find("a body probe records one of hydro_force, force_coefficient, hydro_moment, "
-                   "position, velocity, not 'total_energy'"),
+                   "position, velocity, acceleration, enclosed_volume, not 'total_energy'"),
             std::string::npos)
       << e;
 }
