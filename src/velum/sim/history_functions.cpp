@@ -1,5 +1,6 @@
 #include "velum/sim/history_functions.hpp"
 
+#include "velum/ibm/force_history.hpp"
 #include "velum/sim/time_series.hpp"
 
 #include <algorithm>
@@ -47,6 +48,18 @@ double history_function(const HistoryCall& call, const std::vector<double>& t,
     const auto o = analyse_extremes(t, h, call.numbers[0]);
     if (o.n_periods == 0) return std::numeric_limits<double>::quiet_NaN();
     return fn == "extreme_mean" ? o.mean : fn == "extreme_amplitude" ? o.amplitude : o.frequency;
+  }
+  // The immersed-body validations' statistics (ibm/force_history.hpp).
+  if (fn == "shedding_mean" || fn == "shedding_amplitude" || fn == "shedding_frequency") {
+    const auto& cl = fn == "shedding_mean" ? column(call.columns[1]) : h;
+    const ibm::SheddingStats s = ibm::shedding_stats(t, h, cl, call.numbers[0]);
+    return fn == "shedding_mean" ? s.cd_mean : fn == "shedding_amplitude" ? s.cl_amp : s.st;
+  }
+  if (fn == "sample_mean") return ibm::mean_from(t, h, call.numbers[0]);
+  if (fn == "morison_cd" || fn == "morison_ci") {
+    const ibm::MorisonFit f = ibm::morison_fit(
+        t, h, column(call.columns[1]), column(call.columns[2]), call.numbers[1], call.numbers[0]);
+    return fn == "morison_cd" ? f.cd : f.ci;
   }
   const int periods = call.numbers.size() > 1 ? static_cast<int>(call.numbers[1]) : 0;
   if (fn == "period_mean") {

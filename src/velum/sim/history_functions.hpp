@@ -2,9 +2,10 @@
 /// \file The history functions of the validation expressions (sim/validation_expression.hpp):
 /// `final`, `first`, `min`, `max`, `sum`, the period analysis (`amplitude`, `frequency`, `mean`,
 /// `t_begin`, `t_end`), `period_mean`, `half_range`, `window_mean`, `power_balance`,
-/// `correlation` and the oscillation from its extremes (`extreme_mean`, `extreme_amplitude`,
-/// `extreme_frequency`),
-/// evaluated on a run's sampled probe histories.
+/// `correlation`, the oscillation from its extremes (`extreme_mean`, `extreme_amplitude`,
+/// `extreme_frequency`) and the immersed-body statistics (`shedding_mean`, `shedding_amplitude`,
+/// `shedding_frequency`, `sample_mean`, `morison_cd`, `morison_ci`), evaluated on a run's sampled
+/// probe histories.
 #include "velum/sim/validation_expression.hpp"
 
 #include <functional>

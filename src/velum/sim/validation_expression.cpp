@@ -34,7 +34,13 @@ constexpr HistoryFunction kHistoryFunctions[] = {{"final", 1, 0, 0},
                                                  {"extreme_mean", 1, 1, 1},
                                                  {"extreme_amplitude", 1, 1, 1},
                                                  {"extreme_frequency", 1, 1, 1},
-                                                 {"correlation", 2, 1, 1}};
+                                                 {"correlation", 2, 1, 1},
+                                                 {"shedding_mean", 2, 1, 1},
+                                                 {"shedding_amplitude", 1, 1, 1},
+                                                 {"shedding_frequency", 1, 1, 1},
+                                                 {"sample_mean", 1, 1, 1},
+                                                 {"morison_cd", 3, 2, 2},
+                                                 {"morison_ci", 3, 2, 2}};
 
 // Recursive descent over the grammar of validation_expression.hpp.
 class Parser {
