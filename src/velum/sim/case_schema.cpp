@@ -158,9 +158,30 @@ config::Section build() {
       .doc("2 (curves in a plane) or 3 (surfaces in space)");
   s.add_string("title").default_value("").doc("what the case shows (free text)");
   auto& run = s.section("run", "Time stepping and output cadence");
-  run.add_float("end_time").greater_than(0).unit("s").doc("simulated end time");
-  run.add_float("dt").greater_than(0).unit("s").doc(
-      "time step (the fluid's when there is one; fluid.cfl > 0 makes it adaptive)");
+  run.add_choice("mode", {"dynamic", "static"})
+      .default_value("dynamic")
+      .doc("dynamic: time stepping to end_time; static: the membranes' equilibrium under their "
+           "loads by Newton's method (docs/method/structure.md (S.27)), the load terms ramped "
+           "over load_steps (no fluid, no end_time or dt; every term local: not area/global, "
+           "volume/global or load/pressure)");
+  run.add_float("end_time")
+      .greater_than(0)
+      .optional()
+      .unit("s")
+      .doc("simulated end time (dynamic runs: required)");
+  run.add_float("dt").greater_than(0).optional().unit("s").doc(
+      "time step (dynamic runs: required; the fluid's when there is one; fluid.cfl > 0 makes "
+      "it adaptive)");
+  run.add_int("load_steps")
+      .at_least(1)
+      .default_value(1)
+      .doc("static: load increments; step k solves for the loads × k/load_steps from the "
+           "equilibrium of step k − 1");
+  run.add_float("static_tolerance")
+      .greater_than(0)
+      .default_value(1e-7)
+      .doc("static: each increment's Newton iteration stops once max |F| over the nodes is below "
+           "this × the largest nodal load at full load");
   run.add_float("output_interval")
       .at_least(0)
       .default_value(0.0)

@@ -7,6 +7,7 @@
 #include "velum/sim/run_outputs.hpp"
 #include "velum/sim/run_summary.hpp"
 #include "velum/sim/signal_handler.hpp"
+#include "velum/sim/static_run.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -56,12 +57,22 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
   const auto& tables = c.array("membrane");
   const config::Node& fl = c["fluid"];
   const config::Node& run = c["run"];
-  if (run.get<double>("end_time") / run.get<double>("dt") > kMaxSteps && fl.get<double>("cfl") == 0)
-    run.fail("end_time",
-             fmt::format("run.end_time / run.dt = {:.3g} steps, more than {:g}: the "
-                         "run would not end; check both values",
-                         run.get<double>("end_time") / run.get<double>("dt"), kMaxSteps));
   has_fluid_ = fluid::has_fluid(fl);
+  if (is_static(c)) {
+    check_static_case(c, has_fluid_);
+  } else {
+    for (const char* key : {"end_time", "dt"})
+      if (!run.has(key))
+        run.fail(fmt::format("a dynamic run needs run.{} (or run.mode = \"static\" for the "
+                             "equilibrium under the loads)",
+                             key));
+    if (run.get<double>("end_time") / run.get<double>("dt") > kMaxSteps &&
+        fl.get<double>("cfl") == 0)
+      run.fail("end_time",
+               fmt::format("run.end_time / run.dt = {:.3g} steps, more than {:g}: the "
+                           "run would not end; check both values",
+                           run.get<double>("end_time") / run.get<double>("dt"), kMaxSteps));
+  }
   if (has_fluid_) {
     fluid::FluidParams fp = fluid::fluid_params_from_config<Dim>(fl);
     fp.dt = run.get<double>("dt");
@@ -89,8 +100,8 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
   std::vector<std::string> names;
   for (const config::Node& t : tables) {
     check_name(t, "membrane");
-    membranes_.push_back(
-        build_membrane<Dim>(t, case_dir, topologies, run.get<double>("dt"), &tally));
+    membranes_.push_back(build_membrane<Dim>(t, case_dir, topologies,
+                                             is_static(c) ? 0.0 : run.get<double>("dt"), &tally));
     const std::string& name = membranes_.back().name;
     if (std::find(names.begin(), names.end(), name) != names.end())
       t.fail("name", fmt::format("two membranes are named '{}'; names must be unique", name));
@@ -169,16 +180,36 @@ void Simulation<Dim>::write_summary(const std::filesystem::path& out, double wal
   facts.error = error;
   facts.steps = step_;
   facts.end_time = t_;
-  facts.dt = fluid_ ? fluid_->dt() : case_["run"].get<double>("dt");
+  facts.dt = fluid_ ? fluid_->dt() : is_static(case_) ? 0.0 : case_["run"].get<double>("dt");
   facts.wall_seconds = wall;
   write_run_summary(out / "summary.json", case_["summary"], probes_.columns(), history_, facts,
                     metrics_);
 }
 
 template <int Dim>
+void Simulation<Dim>::end_failed_run(const std::filesystem::path& out, Progress& progress,
+                                     const Error& e) {
+  progress.finish(step_, t_, "stopped");
+  try {
+    write_summary(out, progress.elapsed(), "failed", e.what());
+  } catch (const Error&) {
+    // A full disk may refuse summary.json too: the first error is the one to report.
+  }
+}
+
+template <int Dim>
+RunResult Simulation<Dim>::end_run(const std::filesystem::path& out, Progress& progress,
+                                   const RunResult& result) {
+  progress.finish(step_, t_, result.interrupted ? "interrupted" : "done");
+  write_summary(out, progress.elapsed(), result.interrupted ? "interrupted" : "completed", "");
+  return result;
+}
+
+template <int Dim>
 RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunControl& ctl) {
   VELUM_CHECK(fluid_ || !has_fluid_,
               "a simulation built to check a case (Build::check) cannot run");
+  if (is_static(case_)) return run_static(out, ctl);
   const config::Node& r = case_["run"];
   const double end_time = r.get<double>("end_time");
   const double dt = r.get<double>("dt");
@@ -313,17 +344,10 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
     // A final checkpoint (also at the natural end, so the run can be extended later).
     if (checkpointed_at != step_) checkpoint();
   } catch (const Error& e) {
-    progress.finish(step_, t_, "stopped");
-    try {
-      write_summary(out, progress.elapsed(), "failed", e.what());
-    } catch (const Error&) {
-      // A full disk may refuse summary.json too: the first error is the one to report.
-    }
+    end_failed_run(out, progress, e);
     throw;
   }
-  progress.finish(step_, t_, result.interrupted ? "interrupted" : "done");
-  write_summary(out, progress.elapsed(), result.interrupted ? "interrupted" : "completed", "");
-  return result;
+  return end_run(out, progress, result);
 }
 
 template class Simulation<2>;

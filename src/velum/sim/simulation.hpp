@@ -6,6 +6,7 @@
 /// summary.json (run_summary.hpp); its checkpoint state is in simulation_state.cpp. Without a
 /// fluid it is the standalone spring-network solver of thesis ch. 4.1.
 #include "velum/config/node.hpp"
+#include "velum/core/error.hpp"
 #include "velum/core/timer.hpp"
 #include "velum/fluid/navier_stokes.hpp"
 #include "velum/ibm/forcing.hpp"
@@ -30,6 +31,8 @@
 #include <vector>
 
 namespace velum::sim {
+
+class Progress;
 
 /// Options of one run beyond the case file.
 struct RunControl {
@@ -62,6 +65,8 @@ public:
   Simulation(const config::Node& c, const std::filesystem::path& case_dir,
              Build build = Build::run);
 
+  /// A static case (run.mode = "static", static_run.hpp) runs its load steps instead: one
+  /// Newton equilibrium per step, probes and outputs at each with t = the load factor.
   /// Runs from t = 0 (or from `ctl.restart`) to run.end_time, writing the outputs into `out`
   /// (which must exist), checkpoints every run.checkpoint_interval and at the end. Stops after
   /// the current step when SIGINT/SIGTERM arrives (signal_handler.hpp): writes a checkpoint, the
@@ -105,10 +110,16 @@ public:
   const StageTimers& timers() const { return timers_; }
 
 private:
+  /// run() of a static case (run.mode = "static", static_run.cpp): the load steps.
+  RunResult run_static(const std::filesystem::path& out, const RunControl& ctl);
   /// One row of probes.csv at the current state.
   std::vector<double> sample() const;
   void write_summary(const std::filesystem::path& out, double wall, const std::string& status,
                      const std::string& error);
+  /// Ends a run that threw `e`: the progress line, then summary.json with status "failed".
+  void end_failed_run(const std::filesystem::path& out, Progress& progress, const Error& e);
+  /// Ends a run: the progress line and summary.json ("completed" or "interrupted").
+  RunResult end_run(const std::filesystem::path& out, Progress& progress, const RunResult& result);
 
   const config::Node& case_;
   std::vector<MembraneSetup<Dim>> membranes_;

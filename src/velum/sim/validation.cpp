@@ -9,7 +9,6 @@
 #include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
 #include "velum/sim/validation_quick.hpp"
-#include "velum/structure/validation.hpp"
 
 #include <fmt/format.h>
 
@@ -48,8 +47,7 @@ const std::vector<ValidationCase>& validation_cases() {
     };
     add_data("cantilever-tip-load");
     add_data("cantilever-gravity-csm3");
-    add("plate-bending-3d", "square plate clamped on one edge vs the beam and the elastica",
-        structure::validate_plate_bending_3d);
+    add_data("plate-bending-3d");
     add_data("inflated-ring");
     add_data("inflated-sphere");
     add("taylor-green-2d", "2D Taylor-Green vortex: 2nd order in space and time",

@@ -5,6 +5,7 @@
 #include "velum/structure/terms.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace velum::structure {
 
@@ -51,10 +52,28 @@ void Model<Dim>::clamp_patch(const std::string& patch) {
 }
 
 template <int Dim>
+void Model<Dim>::set_load_factor(double lambda) {
+  VELUM_CHECK(std::isfinite(lambda), "Model::set_load_factor: {} is not a number", lambda);
+  load_factor_ = lambda;
+}
+
+template <int Dim>
+bool Model<Dim>::is_load(const ForceTerm<Dim>& t) {
+  return t.style().starts_with("load/");
+}
+
+template <int Dim>
 void Model<Dim>::compute_forces(std::span<const VecD> x, std::span<const VecD> v,
                                 std::span<VecD> f) const {
   for_items(f.size(), [&](std::size_t i) { f[i] = external_[i]; });
   for (const auto& t : terms_) {
+    if (load_factor_ != 1.0 && is_load(*t)) {
+      load_scratch_.assign(f.size(), VecD{});
+      t->add_forces(x, load_scratch_);
+      const double lambda = load_factor_;
+      for_items(f.size(), [&](std::size_t i) { f[i] += lambda * load_scratch_[i]; });
+      continue;
+    }
     t->add_forces(x, f);
     if (!t->is_conservative()) t->add_velocity_forces(x, v, f);
   }
@@ -68,7 +87,8 @@ template <int Dim>
 double Model<Dim>::potential_energy(std::span<const VecD> x) const {
   double e = 0.0;
   for (const auto& t : terms_)
-    if (t->is_conservative()) e += t->energy(x);
+    if (t->is_conservative())
+      e += load_factor_ != 1.0 && is_load(*t) ? load_factor_ * t->energy(x) : t->energy(x);
   return e;
 }
 

@@ -42,6 +42,14 @@ public:
   std::vector<VecD>& external_forces() { return external_; }
   const std::vector<VecD>& external_forces() const { return external_; }
 
+  /// The factor λ on every load term (style `load/...`) in compute_forces() and
+  /// potential_energy(): a static run ramps its loads with it (λ = k/N at load step k of N).
+  /// 1 (the default) leaves the evaluation as it is, bit for bit.
+  void set_load_factor(double lambda);
+  double load_factor() const { return load_factor_; }
+  /// Whether `t` is a load term, which the load factor scales.
+  static bool is_load(const ForceTerm<Dim>& t);
+
   /// f = sum of all terms at (x, v) + external forces, then zeroed at pinned nodes.
   void compute_forces(std::span<const VecD> x, std::span<const VecD> v, std::span<VecD> f) const;
   /// Sum of the conservative terms' energies at x (external forces excluded).
@@ -56,6 +64,8 @@ private:
   /// clamped sites (2D: the end node twice; 3D: the boundary edge's nodes) -> the patch
   std::map<std::pair<int, int>, std::string> clamped_;
   std::vector<VecD> external_;
+  double load_factor_ = 1.0;
+  mutable std::vector<VecD> load_scratch_; ///< one load term's forces, while λ != 1
 };
 
 } // namespace velum::structure

@@ -4,7 +4,6 @@
 #include "velum/sim/validation_case_file.hpp"
 #include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
-#include "velum/structure/validation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -58,20 +57,16 @@ TEST(Validation, InflatedSphereQuick) {
 
 TEST(Validation, PlateBending3DQuick) {
   // Quick variant (the 3% goal is for n = 64, run by velum validate): per mesh variant, small
-  // load at n = 8, 16 and the large load at n = 8 (tip z, tip x). Checked: Newton converged,
-  // the 2-triangle mesh gives the same deflection clamped at x = 0 and at y = 0 (the mesh is
-  // symmetric under x <-> y), the small-load error falls from n = 8 to 16, and (regression)
-  // stays within 5% at n = 16 (measured +1.77%, +0.60% at n = 8, 16 on the 2-triangle mesh;
-  // method (S.15c)). With the clamp (S.28) the remaining error comes from the free sides and
-  // falls faster than first order (4-triangle: +2.38%, +0.99%; method S.28).
-  const auto rows = sim::judge_case("plate-bending-3d", validate_plate_bending_3d(true));
+  // load at n = 8, 16 and the large load at n = 8 (tip z, tip x), each a static run (one that
+  // does not converge fails and throws). Checked: the 2-triangle mesh gives the same deflection
+  // clamped at x = 0 and at y = 0 (the mesh is symmetric under x <-> y), the small-load error falls
+  // from n = 8 to 16, and (regression) stays within 5% at n = 16 (measured +1.77%, +0.60% at n = 8,
+  // 16 on the 2-triangle mesh; method (S.15c)). With the clamp (S.28) the remaining error comes
+  // from the free sides and falls faster than first order (4-triangle: +2.38%, +0.99%; method
+  // S.28).
+  const auto rows = judge_data_case("plate-bending-3d");
   ASSERT_EQ(rows.size(), 12u);
-  for (const auto& r : rows) {
-    EXPECT_TRUE(std::isfinite(r.value)) << r.quantity;
-    const auto pos = r.note.find("residual ");
-    ASSERT_NE(pos, std::string::npos);
-    EXPECT_LT(std::stod(r.note.substr(pos + 9)), 1e-7) << r.note;
-  }
+  for (const auto& r : rows) EXPECT_TRUE(std::isfinite(r.value)) << r.quantity;
   for (std::size_t i = 0; i < 4; ++i)
     EXPECT_NEAR(rows[i].value, rows[i + 4].value, 1e-6 * std::abs(rows[i].value));
   for (std::size_t v : {0u, 8u}) {
