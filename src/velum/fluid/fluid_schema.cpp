@@ -1,10 +1,12 @@
 #include "velum/fluid/fluid_schema.hpp"
 
 #include "velum/core/memory.hpp"
+#include "velum/fluid/exact_solutions.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 
 namespace velum::fluid {
 
@@ -22,11 +24,18 @@ config::Section face_schema() {
       .unit("m/s")
       .doc("wall velocity (tangential)");
   s.style("slip", "free-slip wall: no normal flow, no shear");
-  s.style("inflow", "Dirichlet velocity")
-      .add_float_array("velocity")
+  auto& inflow = s.style("inflow", "Dirichlet velocity");
+  inflow.add_float_array("velocity")
       .length(2, 3)
       .unit("m/s")
-      .doc("uniform inflow velocity");
+      .doc("uniform inflow velocity (profile = \"poiseuille\": its centreline speed)");
+  inflow.add_choice("profile", {"uniform", "poiseuille"})
+      .default_value("uniform")
+      .doc("uniform: velocity on the whole face; poiseuille: a fully developed channel inflow "
+           "between the walls of another axis (both its faces walls): per component U of "
+           "velocity, a y'(H − y') + a h²/4 with a = 4 U/H² (y' from the wall, H the channel "
+           "height, h the spacing across it), the steady profile of the discrete equations "
+           "(docs/method/fluid.md (F.28)), which the channel carries unchanged");
   s.style("outflow", "convective outflow du/dt + U_c du/dn = 0 with a global flux correction");
   return s;
 }
@@ -39,6 +48,27 @@ Vec<Dim> vec_of(const config::Node& n, const std::string& key) {
   Vec<Dim> out;
   for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
   return out;
+}
+// The channel inflow of face axis `axis`: the discrete steady profile (F.28) across the first
+// other axis whose faces are both walls, each component scaled by its speed U (a = 4 U/H²).
+template <int Dim>
+std::function<Vec<Dim>(const Vec<Dim>&, double)> poiseuille_inflow(const GridSpec<Dim>& g, int axis,
+                                                                   const Vec<Dim>& speed,
+                                                                   const config::Node& face) {
+  int w = -1;
+  for (int d = 0; d < Dim && w < 0; ++d)
+    if (d != axis && g.face(d, 0).type == BcType::wall && g.face(d, 1).type == BcType::wall) w = d;
+  if (w < 0)
+    face.fail("profile", "a poiseuille inflow needs a channel: walls on both faces of another "
+                         "axis (e.g. y_min and y_max)");
+  const double y0 = g.origin[w], height = g.length()[w], h = g.spacing[w];
+  Vec<Dim> a;
+  for (int c = 0; c < Dim; ++c) a[c] = 4.0 * speed[c] / (height * height);
+  return [a, w, y0, height, h](const Vec<Dim>& x, double) {
+    Vec<Dim> u;
+    for (int c = 0; c < Dim; ++c) u[c] = poiseuille_profile(x[w] - y0, a[c], height, h);
+    return u;
+  };
 }
 } // namespace
 
@@ -65,6 +95,29 @@ config::Section fluid_schema() {
       .optional()
       .unit("m/s")
       .doc("uniform initial velocity");
+  auto& field = s.section(
+      "initial_field", "The initial velocity field (and pressure): uniform, or an exact decaying "
+                       "solution of unit wavenumber on a 2π-periodic box (docs/method/fluid.md "
+                       "§8), which the fluid_error probe compares with");
+  field.discriminator("kind", "uniform");
+  field.style("uniform", "fluid.initial_velocity plus fluid.initial_perturbation");
+  field
+      .style("taylor-green", "2D Taylor–Green vortex u = U (sin x cos y, −cos x sin y) "
+                             "e^(−2νt), p/ρ = U² (cos 2x + cos 2y) e^(−4νt) / 4; the pressure "
+                             "starts at t = −run.dt/2, where the time-staggered p^(−1/2) lies "
+                             "(F.12)")
+      .add_float("amplitude")
+      .default_value(1.0)
+      .unit("m/s")
+      .doc("U");
+  field
+      .style("abc", "3D Arnold–Beltrami–Childress (Beltrami) flow u = U (sin z + cos y, sin x + "
+                    "cos z, sin y + cos x) e^(−νt), p/ρ = −|u|²/2; the pressure starts at "
+                    "t = −run.dt/2 (F.12)")
+      .add_float("amplitude")
+      .default_value(1.0)
+      .unit("m/s")
+      .doc("U");
   auto& bump = s.section("initial_perturbation",
                          "A Gaussian bump added to the initial velocity, v exp(−|x − centre|² / "
                          "radius²): a transverse one behind a bluff body starts its shedding "
@@ -195,6 +248,13 @@ GridSpec<Dim> grid_from_config(const config::Node& fluid) {
                                 : BcType::outflow;
     if (face.has("velocity")) b.velocity = vec_of<Dim>(face, "velocity");
   }
+  // Once every face has its kind: a channel inflow looks for the walls across it.
+  for (int f = 0; f < 2 * Dim; ++f) {
+    const config::Node& face = bc[kFaces[f]];
+    FaceBc<Dim>& b = spec.bc[static_cast<std::size_t>(f)];
+    if (b.type == BcType::inflow && face.get<std::string>("profile") == "poiseuille")
+      b.profile = poiseuille_inflow(spec, f / 2, b.velocity, face);
+  }
   for (int f = 2 * Dim; f < 6; ++f)
     if (bc[kFaces[f]].get<std::string>("kind") != "periodic")
       bc[kFaces[f]].fail("kind",
@@ -230,7 +290,34 @@ FluidParams fluid_params_from_config(const config::Node& fluid) {
 }
 
 template <int Dim>
+std::optional<DecayingField> decaying_field_from_config(const config::Node& fluid) {
+  const config::Node& f = fluid["initial_field"];
+  const std::string kind = f.get<std::string>("kind");
+  if (kind == "uniform") return std::nullopt;
+  if (kind == "taylor-green" && Dim != 2)
+    f.fail("kind", "the Taylor-Green vortex is a 2D field (3D: kind = \"abc\")");
+  if (kind == "abc" && Dim != 3)
+    f.fail("kind", "the ABC flow is a 3D field (2D: kind = \"taylor-green\")");
+  if (fluid.has("initial_velocity"))
+    fluid.fail("initial_velocity",
+               fmt::format("the initial field is fluid.initial_field.kind = \"{}\"; an initial "
+                           "velocity would be ignored: remove one of them",
+                           kind));
+  if (fluid["initial_perturbation"].has("velocity"))
+    fluid["initial_perturbation"].fail(
+        "velocity", fmt::format("fluid.initial_field.kind = \"{}\" takes no perturbation", kind));
+  return kind == "taylor-green" ? DecayingField::taylor_green : DecayingField::abc;
+}
+
+template <int Dim>
 std::function<Vec<Dim>(const Vec<Dim>&)> initial_velocity_from_config(const config::Node& fluid) {
+  if (const auto field = decaying_field_from_config<Dim>(fluid)) {
+    const double nu = fluid.get<double>("nu");
+    const double amp = fluid["initial_field"].get<double>("amplitude");
+    return [f = *field, nu, amp](const Vec<Dim>& x) {
+      return decaying_velocity<Dim>(f, x, 0.0, nu, amp);
+    };
+  }
   const Vec<Dim> u0 =
       fluid.has("initial_velocity") ? vec_of<Dim>(fluid, "initial_velocity") : Vec<Dim>{};
   const config::Node& bump = fluid["initial_perturbation"];
@@ -248,11 +335,29 @@ std::function<Vec<Dim>(const Vec<Dim>&)> initial_velocity_from_config(const conf
   };
 }
 
+template <int Dim>
+std::function<double(const Vec<Dim>&)> initial_pressure_from_config(const config::Node& fluid,
+                                                                    double dt) {
+  const auto field = decaying_field_from_config<Dim>(fluid);
+  if (!field) return {};
+  const double nu = fluid.get<double>("nu");
+  const double amp = fluid["initial_field"].get<double>("amplitude");
+  return [f = *field, nu, amp, dt](const Vec<Dim>& x) {
+    return decaying_pressure<Dim>(f, x, -0.5 * dt, nu, amp);
+  };
+}
+
 template GridSpec<2> grid_from_config<2>(const config::Node&);
 template GridSpec<3> grid_from_config<3>(const config::Node&);
 template FluidParams fluid_params_from_config<2>(const config::Node&);
 template FluidParams fluid_params_from_config<3>(const config::Node&);
 template std::function<Vec<2>(const Vec<2>&)> initial_velocity_from_config<2>(const config::Node&);
 template std::function<Vec<3>(const Vec<3>&)> initial_velocity_from_config<3>(const config::Node&);
+template std::function<double(const Vec<2>&)> initial_pressure_from_config<2>(const config::Node&,
+                                                                              double);
+template std::function<double(const Vec<3>&)> initial_pressure_from_config<3>(const config::Node&,
+                                                                              double);
+template std::optional<DecayingField> decaying_field_from_config<2>(const config::Node&);
+template std::optional<DecayingField> decaying_field_from_config<3>(const config::Node&);
 
 } // namespace velum::fluid

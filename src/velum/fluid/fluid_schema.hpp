@@ -3,10 +3,12 @@
 /// translation into GridSpec / FluidParams (docs/method/fluid.md).
 #include "velum/config/node.hpp"
 #include "velum/config/schema.hpp"
+#include "velum/fluid/exact_solutions.hpp"
 #include "velum/fluid/grid.hpp"
 #include "velum/fluid/navier_stokes.hpp"
 
 #include <functional>
+#include <optional>
 
 namespace velum::fluid {
 
@@ -34,7 +36,21 @@ FluidParams fluid_params_from_config(const config::Node& fluid);
 /// The initial velocity field: the uniform `[fluid] initial_velocity` (Dim components, default
 /// 0) plus, where `[fluid.initial_perturbation]` gives a velocity v, the Gaussian bump
 /// v exp(−|x − centre|² / radius²).
+/// With `[fluid.initial_field] kind = "taylor-green" | "abc"`: that field at t = 0
+/// (exact_solutions.hpp).
 template <int Dim>
 std::function<Vec<Dim>(const Vec<Dim>&)> initial_velocity_from_config(const config::Node& fluid);
+
+/// The initial kinematic pressure p^(−1/2) of a run with time step dt: that of the decaying field
+/// of `[fluid.initial_field]` at t = −dt/2 (the pressure is staggered in time, (F.12)); empty
+/// (zero) for a uniform initial field.
+template <int Dim>
+std::function<double(const Vec<Dim>&)> initial_pressure_from_config(const config::Node& fluid,
+                                                                    double dt);
+
+/// The decaying field `[fluid.initial_field]` names (none: uniform); refuses a field of the other
+/// dimension, and an initial velocity or perturbation beside it, at their keys.
+template <int Dim>
+std::optional<DecayingField> decaying_field_from_config(const config::Node& fluid);
 
 } // namespace velum::fluid

@@ -223,12 +223,14 @@ config::Section build() {
       "rigid-body name instead of a membrane: quantity hydro_force, force_coefficient, "
       "hydro_moment, position, velocity or acceleration (of the body's centre), or "
       "enclosed_volume (of a closed mesh; 2D: area per unit span; one column, the probe's name)");
-  probe
-      .add_choice("quantity",
-                  {"position", "displacement", "velocity", "kinetic_energy", "potential_energy",
-                   "total_energy", "hydro_force", "force_coefficient", "hydro_moment",
-                   "hydro_power", "hydro_work", "fluid_velocity", "fluid_pressure", "self_contact",
-                   "slip", "membrane_gap", "shape", "acceleration", "enclosed_volume"})
+  // The quantities of sim/probes.cpp; then those over the whole fluid grid.
+  std::vector<std::string> quantities{
+      "position",     "displacement",   "velocity",          "kinetic_energy", "potential_energy",
+      "total_energy", "hydro_force",    "force_coefficient", "hydro_moment",   "hydro_power",
+      "hydro_work",   "fluid_velocity", "fluid_pressure",    "self_contact",   "slip",
+      "membrane_gap", "shape",          "acceleration",      "enclosed_volume"};
+  quantities.insert(quantities.end(), {"fluid_divergence", "fluid_error", "poiseuille_error"});
+  probe.add_choice("quantity", quantities)
       .doc("what to record; force_coefficient = 2 F / (ρ_f U² L_ref) of the hydrodynamic force; "
            "hydro_moment (bodies) = the fluid's moment about the body's centre (z in 2D); "
            "hydro_work = the fluid's work on the membrane since t = 0, Σ F·Δx per step (equals "
@@ -247,7 +249,8 @@ config::Section build() {
            "(3D: a_mid,) a_min, the enclosed area (2D, per unit span) or volume (3D), the "
            "centroid, and spin: the membrane's rotation rate about z through the centroid "
            "[rad/s] (least squares over the nodes; the tank-treading rate), and mean_radius: the "
-           "nodes' mean distance from their mean position [m]");
+           "nodes' mean distance from their mean position [m]; fluid_divergence, fluid_error, "
+           "poiseuille_error: over the whole fluid grid (see `solution`)");
   probe.add_float("reference_speed")
       .greater_than(0)
       .default_value(1.0)
@@ -264,6 +267,33 @@ config::Section build() {
       "self_contact: rest separation below which triangle pairs are neighbours");
   probe.add_float_array("point").length(2, 3).optional().unit("m").doc(
       "fluid probes: the sampled point");
+  probe.add_choice("solution", {"uniform", "taylor-green", "abc"})
+      .default_value("uniform")
+      .doc("the probes over the whole fluid grid (no point; columns after the probe's name, "
+           "default the quantity's). fluid_divergence: max = max |div u| over the cells [1/s] "
+           "and number = max |div u| h_min / max |u| after the last step's projection (at t = 0: "
+           "of the projected initial field), round-off ~1e-15. fluid_error: the error against "
+           "the exact solution `solution`: uniform = the stream fluid.initial_velocity (constant "
+           "pressure), taylor-green / abc = the decaying field fluid.initial_field starts from "
+           "(its kind): u_l2 = RMS of u − u_exact over every velocity unknown and u_max = its "
+           "largest magnitude over every stored point [m/s], p_l2 and p_max the same of the "
+           "kinematic pressure p/ρ_f with both means removed [m²/s²], at the time levels the "
+           "state holds (u at t, p at t − dt/2, (F.12)), and speed = the solution's velocity "
+           "scale (|U|, or the amplitude U) [m/s]. poiseuille_error (a channel along x between "
+           "walls on y_min and y_max): the error against its steady solution of the discrete "
+           "equations (F.28), u = a y'(H − y') + a h²/4 (y' from the wall), no cross flow, dp/dx "
+           "= −G, with a = g/(2ν) from fluid.body_force, or, fed by a poiseuille inflow on x_min "
+           "of speed U, a = 4 U/H² and G = 2νa − g: u_max = max |u − u_exact| over every stored "
+           "x-velocity point, cross_max = max |v| (3D: and |w|) [m/s], offset = mean(u − a y'(H "
+           "− y')) − a h²/4 over the x-velocity unknowns [m/s], dpdx_max = max |∂p/∂x + G| over "
+           "the interior x faces (kinematic) [m/s²], speed = a H²/4 [m/s] and drive = 2νa "
+           "[m/s²]");
+  probe.add_bool("semi_discrete")
+      .default_value(false)
+      .doc("fluid_error, taylor-green / abc: compare u with the exact solution of the "
+           "space-discrete equations instead, the field at κ t with κ = (sin(h/2) / (h/2))² "
+           "(F.27; the same spacing h on every axis), which leaves the time-integration error "
+           "alone; the pressure stays compared with the exact solution");
   auto& summary = s.section("summary", "Metrics of probe histories written to summary.json");
   summary.add_float("t_start").default_value(0.0).unit("s").doc(
       "analyse probe histories from this time");

@@ -61,6 +61,12 @@ double history_function(const HistoryCall& call, const std::vector<double>& t,
         t, h, column(call.columns[1]), column(call.columns[2]), call.numbers[1], call.numbers[0]);
     return fn == "morison_cd" ? f.cd : f.ci;
   }
+  if (fn == "max_after") {
+    double m = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] > call.numbers[0]) m = std::max(m, h[k]);
+    return m;
+  }
   const int periods = call.numbers.size() > 1 ? static_cast<int>(call.numbers[1]) : 0;
   if (fn == "period_mean") {
     const auto s = analyse_signal(t, column(call.columns[1]), call.numbers[0], periods);

@@ -1,6 +1,9 @@
 #include "velum/sim/probes.hpp"
 
 #include "velum/core/strings.hpp"
+#include "velum/fluid/exact_solutions.hpp"
+#include "velum/fluid/fluid_schema.hpp"
+#include "velum/fluid/solution_error.hpp"
 #include "velum/mesh/self_intersection.hpp"
 #include "velum/mesh/shape.hpp"
 #include "velum/sim/axes.hpp"
@@ -23,6 +26,7 @@ enum class Target {
   nodes,    // a node or the mean over a patch of one membrane
   membrane, // one membrane as a whole
   fluid,    // the fluid at a point
+  grid,     // the fluid over its whole grid
 };
 
 // Further checks and settings of a probe's table (beyond those of its target).
@@ -115,6 +119,11 @@ template <int Dim>
 void push_force(const Vec<Dim>& f, const ProbeSpec& p, Row& row) {
   for (int d = 0; d < Dim; ++d)
     row.push_back(p.coefficient_of > 0.0 ? 2.0 * f[d] / p.coefficient_of : f[d]);
+}
+
+// A fluid_error's columns: the errors, then the solution's speed scale.
+inline void push_field_error(const fluid::FieldError& e, double speed, Row& row) {
+  row.insert(row.end(), {e.u_l2, e.u_max, e.p_l2, e.p_max, speed});
 }
 
 // Distance from point p to segment [a, b].
@@ -304,6 +313,92 @@ void prepare_shape(const config::Node& p, const ProbeTargets<Dim>& tg, ProbeSpec
   }
 }
 
+// fluid_error: the velocity and pressure errors against the exact solution, at the time levels
+// the state holds: u^n at t, p^(n−1/2) at t − dt/2 (F.12); the semi-discrete velocity (F.27) is
+// the exact one at κ t.
+template <int Dim>
+void sample_fluid_error(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  const auto& ns = *at.fluid;
+  const double t = ns.time(), nu = ns.params().nu;
+  fluid::FieldError e;
+  if (p.solution == "uniform") {
+    Vec<Dim> U;
+    for (int d = 0; d < Dim; ++d) U[d] = p.exact[static_cast<std::size_t>(d)];
+    e = fluid::field_error<Dim>(
+        ns, [&](const Vec<Dim>&) { return U; }, [](const Vec<Dim>&) { return 0.0; });
+    push_field_error(e, norm(U), row);
+    return;
+  }
+  const auto f =
+      p.solution == "abc" ? fluid::DecayingField::abc : fluid::DecayingField::taylor_green;
+  const double amp = p.exact[0];
+  const double tu = p.semi_discrete ? fluid::semi_discrete_factor(ns.grid().spacing[0]) * t : t;
+  // Before the first step the state has no step: its pressure is p^(−1/2) of the case's dt.
+  const double dt = ns.step_count() > 0 ? ns.dt() : ns.params().dt;
+  e = fluid::field_error<Dim>(
+      ns, [&](const Vec<Dim>& x) { return fluid::decaying_velocity<Dim>(f, x, tu, nu, amp); },
+      [&](const Vec<Dim>& x) {
+        return fluid::decaying_pressure<Dim>(f, x, t - 0.5 * dt, nu, amp);
+      });
+  push_field_error(e, amp, row);
+}
+template <int Dim>
+void prepare_fluid_error(const config::Node& p, const ProbeTargets<Dim>& tg, ProbeSpec& s) {
+  s.solution = p.get<std::string>("solution");
+  s.semi_discrete = p.get<bool>("semi_discrete");
+  const config::Node& fl = *tg.fluid;
+  if (s.solution == "uniform") {
+    if (s.semi_discrete) p.fail("semi_discrete", "the uniform stream has no space-discrete form");
+    if (fl.has("initial_velocity")) {
+      const auto u = fl.get<std::vector<double>>("initial_velocity");
+      std::copy(u.begin(), u.end(), s.exact.begin());
+    }
+    return;
+  }
+  const auto field = fluid::decaying_field_from_config<Dim>(fl);
+  const std::string kind = fl["initial_field"].get<std::string>("kind");
+  if (!field || kind != s.solution)
+    p.fail("solution", fmt::format("compares with the exact decay of fluid.initial_field.kind = "
+                                   "\"{}\", which the case starts from; its initial field is "
+                                   "\"{}\"",
+                                   s.solution, kind));
+  s.exact[0] = fl["initial_field"].get<double>("amplitude");
+  if (s.semi_discrete)
+    for (int d = 1; d < Dim; ++d)
+      if (tg.grid->spacing[d] != tg.grid->spacing[0])
+        p.fail("semi_discrete", "the space-discrete solution needs the same spacing on every axis");
+}
+
+// poiseuille_error: the channel's errors against the discrete steady solution (F.28), and the
+// speed a H²/4 and driving force 2 ν a of its parabola.
+template <int Dim>
+void sample_poiseuille_error(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  const auto& ns = *at.fluid;
+  const double a = p.exact[0], height = ns.grid().length()[1];
+  const fluid::ChannelError e = fluid::channel_error<Dim>(ns, a, p.exact[1]);
+  row.insert(row.end(), {e.u_max, e.cross_max, e.offset, e.dpdx_max, a * height * height / 4,
+                         2.0 * ns.params().nu * a});
+}
+template <int Dim>
+void prepare_poiseuille_error(const config::Node& p, const ProbeTargets<Dim>& tg, ProbeSpec& s) {
+  const fluid::GridSpec<Dim>& g = *tg.grid;
+  if (g.face(1, 0).type != fluid::BcType::wall || g.face(1, 1).type != fluid::BcType::wall)
+    p.fail("quantity", "poiseuille_error needs a channel along x between walls on y_min and y_max");
+  const config::Node& fl = *tg.fluid;
+  const double nu = fl.get<double>("nu");
+  const double g_x = fl.has("body_force") ? fl.get<std::vector<double>>("body_force")[0] : 0.0;
+  const config::Node& in = fl["bc"]["x_min"];
+  if (in.get<std::string>("kind") == "inflow" && in.get<std::string>("profile") == "poiseuille") {
+    // Fed by the channel profile: a from its centreline speed, the pressure gradient drives what
+    // the body force does not.
+    const double height = g.length()[1];
+    const double a = 4.0 * in.get<std::vector<double>>("velocity")[0] / (height * height);
+    s.exact = {a, 2.0 * nu * a - g_x, 0.0};
+  } else {
+    s.exact = {g_x / (2 * nu), 0.0, 0.0};
+  }
+}
+
 // The quantities of membranes and of the fluid, in the schema's order.
 template <int Dim>
 const std::vector<Quantity<Dim>>& quantities() {
@@ -383,6 +478,27 @@ const std::vector<Quantity<Dim>>& quantities() {
           .prepared_by(prepare_membrane_gap<Dim>),
       Quantity<Dim>{"shape", Target::membrane, shape_columns<Dim>(), sample_shape<Dim>}.prepared_by(
           prepare_shape<Dim>),
+      Quantity<Dim>{"fluid_divergence",
+                    Target::grid,
+                    {"max", "number"},
+                    [](const Sources& at, const ProbeSpec&, Row& row) {
+                      const auto& st = at.fluid->stats();
+                      row.push_back(st.max_div);
+                      row.push_back(st.div_number);
+                    }}
+          .needing_fluid("a fluid probe"),
+      Quantity<Dim>{"fluid_error",
+                    Target::grid,
+                    {"u_l2", "u_max", "p_l2", "p_max", "speed"},
+                    sample_fluid_error<Dim>}
+          .needing_fluid("a fluid probe")
+          .prepared_by(prepare_fluid_error<Dim>),
+      Quantity<Dim>{"poiseuille_error",
+                    Target::grid,
+                    {"u_max", "cross_max", "offset", "dpdx_max", "speed", "drive"},
+                    sample_poiseuille_error<Dim>}
+          .needing_fluid("a fluid probe")
+          .prepared_by(prepare_poiseuille_error<Dim>),
   };
   return table;
 }
@@ -499,10 +615,17 @@ ProbeSet<Dim>::ProbeSet(const std::vector<config::Node>& tables, const ProbeTarg
                                        s.quantity));
       p.fail("quantity", fmt::format("no probe quantity '{}'", s.quantity));
     }
-    if (q->target != Target::fluid && tg.membranes.empty())
+    if (q->target != Target::fluid && q->target != Target::grid && tg.membranes.empty())
       p.fail("quantity", "the case has no membrane to probe");
     if (q->needs_fluid != nullptr && tg.grid == nullptr)
       p.fail("quantity", fmt::format("{} needs a fluid (fluid.grid.cells)", q->needs_fluid));
+    if (q->target == Target::grid) {
+      if (q->prepare) q->prepare(p, tg, s);
+      s.prefix = p.get<std::string>("name");
+      if (s.prefix.empty()) s.prefix = s.quantity;
+      add(std::move(s), q->columns, q->sample);
+      continue;
+    }
     if (q->target == Target::fluid) {
       if (!p.has("point")) p.fail("quantity", "a fluid probe needs a point = [x, y(, z)]");
       const auto pt = p.get<std::vector<double>>("point");

@@ -30,6 +30,13 @@ struct ProbeSpec {
   std::array<double, 3> point{}; ///< fluid probes (quantity fluid_*): the sampled point
   double coefficient_of = 0.0;   ///< force_coefficient: ρ_f U² L_ref (0: the force itself)
   double radius = 0.0;           ///< self_contact: rest separation of non-adjacent parts
+  /// fluid_error: the exact solution (taylor-green | abc | uniform) and whether its velocity is
+  /// the space-discrete one (F.27)
+  std::string solution;
+  bool semi_discrete = false;
+  /// fluid_error: taylor-green, abc: {U}; uniform: the stream U. poiseuille_error: {a, G} of
+  /// u = a y (H − y) + a h²/4, dp/dx = −G
+  std::array<double, 3> exact{};
 };
 
 /// What the probes are checked against when they are read.
@@ -39,6 +46,7 @@ struct ProbeTargets {
   std::span<const BodySetup<Dim>> bodies;
   const fluid::GridSpec<Dim>* grid = nullptr; ///< the fluid grid (nullptr: the case has none)
   double fluid_density = 0.0;                 ///< ρ_f (with a grid)
+  const config::Node* fluid = nullptr;        ///< the case's `[fluid]` table (with a grid)
 };
 
 /// What the probes sample: the modules at `time`, after `step` steps.

@@ -70,11 +70,13 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
     fp.store_predictor = (!tables.empty() || !c.array("body").empty()) &&
                          forcing.stage == ibm::ForcingStage::predictor &&
                          forcing.method == ibm::ForcingMethod::direct;
-    grid_ = fluid::grid_from_config<Dim>(fl); // refuses a grid that cannot fit in memory
+    grid_ = fluid::grid_from_config<Dim>(fl);         // refuses a grid that cannot fit in memory
+    (void)fluid::decaying_field_from_config<Dim>(fl); // velum check sees a wrong initial field
     fluid_density_ = fp.density;
     if (build == Build::run) {
       fluid_ = std::make_unique<fluid::NavierStokes<Dim>>(grid_, fp);
-      fluid_->set_initial(fluid::initial_velocity_from_config<Dim>(fl));
+      fluid_->set_initial(fluid::initial_velocity_from_config<Dim>(fl),
+                          fluid::initial_pressure_from_config<Dim>(fl, fp.dt));
     }
   } else if (tables.empty()) {
     c.fail("membrane", "the case has neither a [[membrane]] nor a fluid grid (fluid.grid.cells)");
@@ -120,7 +122,8 @@ Simulation<Dim>::Simulation(const config::Node& c, const std::filesystem::path& 
   probes_ = ProbeSet<Dim>(c.array("probe"), {.membranes = membranes_,
                                              .bodies = bodies_,
                                              .grid = has_fluid_ ? &grid_ : nullptr,
-                                             .fluid_density = fluid_density_});
+                                             .fluid_density = fluid_density_,
+                                             .fluid = has_fluid_ ? &fl : nullptr});
   history_.resize(probes_.columns().size());
   // The blow-up guard's reference: the rest shape (the mesh as generated).
   guard_ = ShapeGuard<Dim>(membranes_, c["run"].get<double>("max_stretch"));

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -40,7 +41,8 @@ constexpr HistoryFunction kHistoryFunctions[] = {{"final", 1, 0, 0},
                                                  {"shedding_frequency", 1, 1, 1},
                                                  {"sample_mean", 1, 1, 1},
                                                  {"morison_cd", 3, 2, 2},
-                                                 {"morison_ci", 3, 2, 2}};
+                                                 {"morison_ci", 3, 2, 2},
+                                                 {"max_after", 1, 1, 1}};
 
 // Recursive descent over the grammar of validation_expression.hpp.
 class Parser {
@@ -130,6 +132,12 @@ private:
       if (!eat(')')) fail("')'");
       return n == "abs" ? std::abs(v) : std::log2(v);
     }
+    if (n == "max_of") {
+      double v = sum();
+      while (eat(',')) v = std::max(v, sum());
+      if (!eat(')')) fail("',' or ')'");
+      return v;
+    }
     for (const auto& f : kHistoryFunctions) {
       if (n != f.name) continue;
       HistoryCall call{n, {}, {}};
@@ -146,7 +154,7 @@ private:
                                 f.max_numbers, got));
       return scope_.history(call);
     }
-    std::string known = "abs, log2";
+    std::string known = "abs, log2, max_of";
     for (const auto& f : kHistoryFunctions) known += fmt::format(", {}", f.name);
     throw Error(fmt::format("{}: '{}': unknown function '{}' (known: {})", where_, s_, n, known));
   }

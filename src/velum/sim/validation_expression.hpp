@@ -7,7 +7,8 @@
 /// Grammar: `+ - * /` (left to right, `*` `/` before `+` `-`), unary `-`, parentheses, numbers;
 /// names: `case.KEY` (a number of the resolved case, KEY as `--set` writes it, e.g.
 /// `case.fluid.bc.y_max.velocity[0]`) or a value named earlier; `abs(x)`, `log2(x)` (an observed
-/// order from two errors, log2(e_h / e_h/2)); and functions of the
+/// order from two errors, log2(e_h / e_h/2)), `max_of(x, y, ...)` (the largest of one or more
+/// numbers, e.g. of several runs' values); and functions of the
 /// probe history columns (COL, named as probes.csv names them), with numbers after them:
 /// - `final(COL)`, `first(COL)`, `min(COL)`, `max(COL)`, `sum(COL)` over every sample;
 /// - `amplitude(COL, t0[, N])`, `frequency(COL, t0[, N])`, `mean(COL, t0[, N])`, and the span
@@ -33,7 +34,9 @@
 ///   of CL, the step-weighted mean of CD over them, CL's half peak-to-peak and frequency there;
 ///   `sample_mean(COL, t0)`: the plain mean of the samples; `morison_cd(CD, U, A, t0, V)`,
 ///   `morison_ci(CD, U, A, t0, V)`: the least-squares Morison fit CD = −C_d U|U| − C_i 2 V A of
-///   a body of volume V (D = U = ρ = 1) moving with velocity U and acceleration A.
+///   a body of volume V (D = U = ρ = 1) moving with velocity U and acceleration A;
+/// - `max_after(COL, t0)`: the largest sample at t > t0 (e.g. over the steps, without the initial
+///   state's sample at t = 0).
 /// Evaluated in double precision in exactly the order written, so an expression reproduces the
 /// C++ it replaces bit for bit when it is written in the same order.
 #include <functional>

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -107,4 +108,14 @@ TEST(HistoryFunctions, TheMorisonFitRecoversItsCoefficients) {
   }
   EXPECT_NEAR(s.call("morison_cd", {"cd", "u", "a"}, {5.0, V}), 2.1, 1e-12);
   EXPECT_NEAR(s.call("morison_ci", {"cd", "u", "a"}, {5.0, V}), 1.5, 1e-12);
+}
+
+TEST(HistoryFunctions, MaxAfterLeavesOutTheSamplesUpToItsTime) {
+  Signals s;
+  s.t = {0.0, 0.5, 1.0, 1.5};
+  s.col["d"] = {9.0, 1.0, 3.0, 2.0};
+  EXPECT_EQ(s.call("max_after", {"d"}, {0.0}), 3.0);  // not the t = 0 sample
+  EXPECT_EQ(s.call("max_after", {"d"}, {-1.0}), 9.0); // every sample
+  EXPECT_EQ(s.call("max_after", {"d"}, {1.0}), 2.0);
+  EXPECT_EQ(s.call("max_after", {"d"}, {1.5}), -std::numeric_limits<double>::infinity());
 }

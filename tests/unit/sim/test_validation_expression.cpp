@@ -69,13 +69,21 @@ TEST(ValidationExpression, ErrorsSayWhereAndWhat) {
       << error_of("1 +");
   EXPECT_NE(error_of("(1 + 2").find("expected ')'"), std::string::npos);
   EXPECT_NE(error_of("1 2").find("expected an operator or the end at column 3"), std::string::npos);
-  EXPECT_NE(
-      error_of("median(shape.D)").find("unknown function 'median' (known: abs, log2, final, "),
-      std::string::npos);
+  EXPECT_NE(error_of("median(shape.D)")
+                .find("unknown function 'median' (known: abs, log2, max_of, final, "),
+            std::string::npos);
   EXPECT_NE(error_of("mean(shape.D)").find("mean() takes 1 column and 1 to 2 numbers, not 0"),
             std::string::npos)
       << error_of("mean(shape.D)");
   EXPECT_NE(error_of("period_mean(shape.D, 7)").find("expected a name"), std::string::npos);
   EXPECT_NE(error_of("final(shape.X)").find("no probe column shape.X"), std::string::npos);
   EXPECT_NE(error_of("Cb * 2").find("unknown name Cb"), std::string::npos);
+}
+
+TEST(ValidationExpression, MaxOfIsTheLargestOfItsNumbers) {
+  EXPECT_EQ(eval("max_of(2)"), 2.0);
+  EXPECT_EQ(eval("max_of(1e-16, 3e-16, 2e-16)"), 3e-16);
+  EXPECT_EQ(eval("max_of(-1, -2 * 3) + 1"), 0.0);
+  EXPECT_EQ(eval("max_of(final(shape.D), Ca)"), 0.0175);
+  EXPECT_NE(error_of("max_of(1, 2").find("expected ',' or ')'"), std::string::npos);
 }
