@@ -333,46 +333,6 @@ void poiseuille_inflow_outflow(std::vector<Measurement>& out, int ny,
   out.push_back(measured("max |div u| h/U, " + tag, div));
 }
 
-/// A uniform stream enters at x-, leaves at x+, sides periodic (or slip); it must stay uniform.
-template <int Dim>
-void free_stream_case(std::vector<Measurement>& out, int n, bool slip_sides) {
-  std::array<int, Dim> cells{};
-  Vec<Dim> len, U;
-  for (int d = 0; d < Dim; ++d) {
-    cells[d] = d == 0 ? 2 * n : n;
-    len[d] = d == 0 ? 2.0 : 1.0;
-  }
-  U[0] = 1.0;
-  if (!slip_sides) {
-    U[1] = 0.25;
-    if constexpr (Dim == 3) U[2] = -0.15;
-  }
-  GridSpec<Dim> grid = GridSpec<Dim>::box(cells, len);
-  grid.face(0, 0).type = BcType::inflow;
-  grid.face(0, 0).velocity = U;
-  grid.face(0, 1).type = BcType::outflow;
-  if (slip_sides)
-    for (int d = 1; d < Dim; ++d) grid.face(d, 0).type = grid.face(d, 1).type = BcType::slip;
-  FluidParams prm = quick_params(0.01, 0.2 / n);
-  NavierStokes<Dim> ns(grid, prm);
-  ns.set_initial([&](const Vec<Dim>&) { return U; });
-  double div = 0.0;
-  for (int s = 0; s < 50; ++s) {
-    ns.step();
-    div = std::max(div, ns.stats().div_number);
-  }
-  double dev = 0.0;
-  for (int c = 0; c < Dim; ++c)
-    dev =
-        std::max(dev, max_over_box(ns.layout(), ns.points(c), [&](std::ptrdiff_t idx, const auto&) {
-                   return std::abs(ns.u(c).data()[idx] - U[c]);
-                 }));
-  const std::string tag =
-      fmt::format("{}D, {} sides, {} steps", Dim, slip_sides ? "slip" : "periodic", 50);
-  out.push_back(measured("max|u - U|/|U|, " + tag, dev / norm(U)));
-  out.push_back(measured("max |div u| h/U, " + tag, div));
-}
-
 } // namespace
 
 std::vector<Measurement> poiseuille(bool quick) {
@@ -385,16 +345,6 @@ std::vector<Measurement> poiseuille(bool quick) {
   poiseuille_body_force<2>(out, ny, ViscousSolver::adi);
   poiseuille_body_force<3>(out, ny, ViscousSolver::adi);
   poiseuille_inflow_outflow(out, ny, ViscousSolver::adi);
-  return out;
-}
-
-std::vector<Measurement> free_stream(bool quick) {
-  std::vector<Measurement> out;
-  const int n = quick ? 8 : 16;
-  free_stream_case<2>(out, 2 * n, false);
-  free_stream_case<2>(out, 2 * n, true);
-  free_stream_case<3>(out, n, false);
-  free_stream_case<3>(out, n, true);
   return out;
 }
 
@@ -533,14 +483,13 @@ std::vector<Measurement> lid_driven_cavity(double re, int n) {
 }
 
 std::vector<std::string> case_names() {
-  return {"taylor-green-2d", "taylor-green-3d", "poiseuille", "free-stream", "lid-driven-cavity"};
+  return {"taylor-green-2d", "taylor-green-3d", "poiseuille", "lid-driven-cavity"};
 }
 
 std::vector<Measurement> run_case(const std::string& name, bool quick) {
   if (name == "taylor-green-2d") return taylor_green_2d(quick);
   if (name == "taylor-green-3d") return taylor_green_3d(quick);
   if (name == "poiseuille") return poiseuille(quick);
-  if (name == "free-stream") return free_stream(quick);
   if (name == "lid-driven-cavity") {
     // Quick: Re = 100 on 32^2 (reference.csv reports its deviations; velum validate --quick
     // compares them with their recorded values, the fluid unit test holds them to 2 % of U_lid).

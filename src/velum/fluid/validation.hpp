@@ -41,10 +41,6 @@ std::vector<Measurement> taylor_green_3d(bool quick);
 /// inflow with convective outflow; the steady state's deviations from the exact discrete solution.
 std::vector<Measurement> poiseuille(bool quick);
 
-/// Uniform stream through an inflow/outflow box with periodic sides, 2D and 3D: its deviation
-/// from uniform and the largest divergence.
-std::vector<Measurement> free_stream(bool quick);
-
 /// Lid-driven cavity at Reynolds number re (100 or 1000) on n^2 cells, run to a steady state: the
 /// largest deviation, in lid speeds, at the 17 + 17 centreline points from Ghia, Ghia & Shin
 /// (1982) Tables I and II (and, at Re = 1000, from Botella & Peyret (1998) Tables 9 and 10), the
@@ -52,7 +48,7 @@ std::vector<Measurement> free_stream(bool quick);
 std::vector<Measurement> lid_driven_cavity(double re, int n);
 
 /// The case names, as folders under validation/: taylor-green-2d, taylor-green-3d, poiseuille,
-/// free-stream, lid-driven-cavity.
+/// lid-driven-cavity.
 std::vector<std::string> case_names();
 
 /// Runs one case by name; quick = the CI variant (seconds), else the full case (lid-driven-cavity

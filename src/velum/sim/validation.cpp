@@ -58,8 +58,7 @@ const std::vector<ValidationCase>& validation_cases() {
         fluid::validation::taylor_green_3d);
     add("poiseuille", "channel flow, body-force and inflow/outflow driven, exact to round-off",
         fluid::validation::poiseuille);
-    add("free-stream", "uniform stream through an inflow/outflow box stays uniform",
-        fluid::validation::free_stream);
+    add_data("free-stream");
     add("lid-driven-cavity",
         "Re = 100 (128²) vs Ghia, Ghia & Shin 1982; Re = 1000 (256²) vs Botella & Peyret 1998",
         [](bool quick) { return fluid::validation::run_case("lid-driven-cavity", quick); });

@@ -3,6 +3,7 @@
 // published table, validation/<case>/reference.csv) as `velum validate` judges it.
 #include "test_common.hpp"
 #include "velum/sim/validation.hpp"
+#include "velum/sim/validation_case_file.hpp"
 #include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
 
@@ -11,7 +12,13 @@
 using namespace velum::fluid;
 using velum::fluid::testing::expect_all_pass;
 
-namespace {} // namespace
+namespace {
+// The quick variant of a case as data (validation/<case>/validate.toml), judged.
+std::vector<velum::ValidationRow> quick_rows(const std::string& name) {
+  return velum::sim::judge_case(
+      name, velum::sim::measure_validation_case(velum::sim::validation_case_dir(name), true));
+}
+} // namespace
 
 TEST(FluidValidationQuick, TaylorGreen2D) {
   expect_all_pass(velum::sim::judge_case("taylor-green-2d", validation::taylor_green_2d(true)));
@@ -23,7 +30,7 @@ TEST(FluidValidationQuick, Poiseuille) {
   expect_all_pass(velum::sim::judge_case("poiseuille", validation::poiseuille(true)));
 }
 TEST(FluidValidationQuick, FreeStream) {
-  expect_all_pass(velum::sim::judge_case("free-stream", validation::free_stream(true)));
+  expect_all_pass(quick_rows("free-stream"));
 }
 
 TEST(FluidValidationQuick, LidDrivenCavityRe100Coarse) {
@@ -61,5 +68,5 @@ TEST(FluidValidation, UnknownCaseSuggestsTheClosestName) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'poiseuille'"), std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(validation::case_names().size(), 5u);
+  EXPECT_EQ(validation::case_names().size(), 4u);
 }
