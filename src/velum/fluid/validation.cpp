@@ -239,117 +239,6 @@ std::vector<Measurement> taylor_green_3d(bool quick) {
 
 namespace {
 
-/// Plane Poiseuille flow between walls y = 0 and y = H driven by a body force g along x. The
-/// discrete steady solution (method §8, (F.28)) is the parabola shifted by a h^2 / 4, a = g/(2 nu),
-/// because the wall ghost value mirrors linearly (F.14).
-template <int Dim>
-void poiseuille_body_force(std::vector<Measurement>& out, int ny,
-                           ViscousSolver viscous = ViscousSolver::exact) {
-  const double nu = 1.0, g = 8.0, height = 1.0, a = g / (2 * nu);
-  std::array<int, Dim> n{};
-  Vec<Dim> len;
-  for (int d = 0; d < Dim; ++d) {
-    n[d] = d == 1 ? ny : 4;
-    len[d] = d == 1 ? height : 0.25 * height;
-  }
-  GridSpec<Dim> grid = GridSpec<Dim>::box(n, len);
-  grid.face(1, 0).type = BcType::wall;
-  grid.face(1, 1).type = BcType::wall;
-  FluidParams prm = quick_params(nu, 0.01, viscous);
-  prm.body_force[0] = g;
-  NavierStokes<Dim> ns(grid, prm);
-  ns.set_initial([](const Vec<Dim>&) { return Vec<Dim>{}; });
-  double div = 0.0;
-  while (ns.time() < 4.0 - 1e-12) { // lowest mode decays as exp(-nu pi^2 t / H^2): e^-39 at t = 4
-    ns.step();
-    div = std::max(div, ns.stats().div_number);
-  }
-  const double h = grid.spacing[1];
-  const double umax = a * height * height / 4;
-  auto discrete = [&](double y) { return a * y * (height - y) + a * h * h / 4; };
-  double err = 0.0, offset = 0.0, cross = 0.0;
-  const Box<Dim> b = ns.unknowns(0);
-  err = max_over_box(ns.layout(), b, [&](std::ptrdiff_t idx, const std::array<int, Dim>& I) {
-    return std::abs(ns.u(0).data()[idx] - discrete(ns.position(0, I)[1]));
-  });
-  offset = sum_over_box(ns.layout(), b,
-                        [&](std::ptrdiff_t idx, const std::array<int, Dim>& I) {
-                          const double y = ns.position(0, I)[1];
-                          return ns.u(0).data()[idx] - a * y * (height - y);
-                        }) /
-           static_cast<double>(b.size());
-  for (int c = 1; c < Dim; ++c)
-    cross = std::max(cross,
-                     max_over_box(ns.layout(), ns.points(c), [&](std::ptrdiff_t idx, const auto&) {
-                       return std::abs(ns.u(c).data()[idx]);
-                     }));
-  const std::string tag =
-      fmt::format("{}D body force, ny={}{}", Dim, ny, viscous == ViscousSolver::adi ? ", ADI" : "");
-  out.push_back(measured("max|u - u_exact|/U, " + tag, err / umax));
-  out.push_back(measured("max|cross-flow|/U, " + tag, cross / umax));
-  out.push_back(measured("|mean(u - parabola) - a h^2/4| (wall-ghost offset), " + tag,
-                         std::abs(offset - a * h * h / 4)));
-  out.push_back(measured("max |div u| h/U, " + tag, div));
-}
-
-/// The same channel fed by the discrete steady profile at x = 0 with a convective outflow at
-/// x = L: the steady state is u = profile everywhere and a uniform pressure gradient -g.
-void poiseuille_inflow_outflow(std::vector<Measurement>& out, int ny,
-                               ViscousSolver viscous = ViscousSolver::exact) {
-  const double nu = 1.0, g = 8.0, height = 1.0, a = g / (2 * nu);
-  GridSpec<2> grid = GridSpec<2>::box({2 * ny, ny}, {{2.0 * height, height}});
-  const double h = grid.spacing[1];
-  auto profile = [&](double y) { return a * y * (height - y) + a * h * h / 4; };
-  grid.face(0, 0).type = BcType::inflow;
-  grid.face(0, 0).profile = [&](const Vec<2>& x, double) { return Vec<2>{{profile(x[1]), 0.0}}; };
-  grid.face(0, 1).type = BcType::outflow;
-  grid.face(1, 0).type = BcType::wall;
-  grid.face(1, 1).type = BcType::wall;
-  NavierStokes<2> ns(grid, quick_params(nu, 0.01, viscous));
-  ns.set_initial([](const Vec<2>&) { return Vec<2>{}; });
-  double div = 0.0;
-  while (ns.time() < 8.0 - 1e-12) {
-    ns.step();
-    div = std::max(div, ns.stats().div_number);
-  }
-  const double umax = a * height * height / 4;
-  const double err =
-      max_over_box(ns.layout(), ns.points(0), [&](std::ptrdiff_t idx, const auto& I) {
-        return std::abs(ns.u(0).data()[idx] - profile(ns.position(0, I)[1]));
-      });
-  const double cross =
-      max_over_box(ns.layout(), ns.points(1),
-                   [&](std::ptrdiff_t idx, const auto&) { return std::abs(ns.u(1).data()[idx]); });
-  Box<2> b = ns.unknowns(0); // interior faces: the pressure gradient there drives the flow
-  const double* p = ns.p().data();
-  const double gerr = max_over_box(ns.layout(), b, [&](std::ptrdiff_t idx, const auto&) {
-    return std::abs((p[idx] - p[idx - 1]) / grid.spacing[0] + g);
-  });
-  const std::string tag =
-      fmt::format("2D inflow/outflow, ny={}{}", ny, viscous == ViscousSolver::adi ? ", ADI" : "");
-  out.push_back(measured("max|u - u_exact|/U, " + tag, err / umax));
-  out.push_back(measured("max|v|/U, " + tag, cross / umax));
-  out.push_back(measured("max|dp/dx + g|/g, " + tag, gerr / g));
-  out.push_back(measured("max |div u| h/U, " + tag, div));
-}
-
-} // namespace
-
-std::vector<Measurement> poiseuille(bool quick) {
-  std::vector<Measurement> out;
-  const int ny = quick ? 16 : 32;
-  poiseuille_body_force<2>(out, ny);
-  poiseuille_body_force<3>(out, ny);
-  poiseuille_inflow_outflow(out, ny);
-  // The factorised viscous solve in delta form (F.29) has the exact solver's steady states.
-  poiseuille_body_force<2>(out, ny, ViscousSolver::adi);
-  poiseuille_body_force<3>(out, ny, ViscousSolver::adi);
-  poiseuille_inflow_outflow(out, ny, ViscousSolver::adi);
-  return out;
-}
-
-namespace {
-
 // Ghia, Ghia & Shin, J. Comput. Phys. 48 (1982) 387-411, Table I (u on the vertical centreline
 // x = 0.5) and Table II (v on the horizontal centreline y = 0.5), typed in from the paper; see
 // validation/lid-driven-cavity/SOURCE.md.
@@ -483,13 +372,12 @@ std::vector<Measurement> lid_driven_cavity(double re, int n) {
 }
 
 std::vector<std::string> case_names() {
-  return {"taylor-green-2d", "taylor-green-3d", "poiseuille", "lid-driven-cavity"};
+  return {"taylor-green-2d", "taylor-green-3d", "lid-driven-cavity"};
 }
 
 std::vector<Measurement> run_case(const std::string& name, bool quick) {
   if (name == "taylor-green-2d") return taylor_green_2d(quick);
   if (name == "taylor-green-3d") return taylor_green_3d(quick);
-  if (name == "poiseuille") return poiseuille(quick);
   if (name == "lid-driven-cavity") {
     // Quick: Re = 100 on 32^2 (reference.csv reports its deviations; velum validate --quick
     // compares them with their recorded values, the fluid unit test holds them to 2 % of U_lid).

@@ -37,17 +37,13 @@ TaylorGreenErrors beltrami_3d_run(int n, double dt, double t_end, double nu, dou
 std::vector<Measurement> taylor_green_2d(bool quick);
 std::vector<Measurement> taylor_green_3d(bool quick);
 
-/// Channel between no-slip walls: driven by a body force (periodic in x) and by a parabolic
-/// inflow with convective outflow; the steady state's deviations from the exact discrete solution.
-std::vector<Measurement> poiseuille(bool quick);
-
 /// Lid-driven cavity at Reynolds number re (100 or 1000) on n^2 cells, run to a steady state: the
 /// largest deviation, in lid speeds, at the 17 + 17 centreline points from Ghia, Ghia & Shin
 /// (1982) Tables I and II (and, at Re = 1000, from Botella & Peyret (1998) Tables 9 and 10), the
 /// steady-state residuals and the largest divergence.
 std::vector<Measurement> lid_driven_cavity(double re, int n);
 
-/// The case names, as folders under validation/: taylor-green-2d, taylor-green-3d, poiseuille,
+/// The case names, as folders under validation/: taylor-green-2d, taylor-green-3d,
 /// lid-driven-cavity.
 std::vector<std::string> case_names();
 

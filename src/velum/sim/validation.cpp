@@ -56,8 +56,7 @@ const std::vector<ValidationCase>& validation_cases() {
         fluid::validation::taylor_green_2d);
     add("taylor-green-3d", "3D ABC Beltrami flow: 2nd order in space and time",
         fluid::validation::taylor_green_3d);
-    add("poiseuille", "channel flow, body-force and inflow/outflow driven, exact to round-off",
-        fluid::validation::poiseuille);
+    add_data("poiseuille");
     add_data("free-stream");
     add("lid-driven-cavity",
         "Re = 100 (128²) vs Ghia, Ghia & Shin 1982; Re = 1000 (256²) vs Botella & Peyret 1998",

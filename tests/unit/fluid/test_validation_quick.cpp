@@ -27,7 +27,7 @@ TEST(FluidValidationQuick, Beltrami3D) {
   expect_all_pass(velum::sim::judge_case("taylor-green-3d", validation::taylor_green_3d(true)));
 }
 TEST(FluidValidationQuick, Poiseuille) {
-  expect_all_pass(velum::sim::judge_case("poiseuille", validation::poiseuille(true)));
+  expect_all_pass(quick_rows("poiseuille"));
 }
 TEST(FluidValidationQuick, FreeStream) {
   expect_all_pass(quick_rows("free-stream"));
@@ -62,11 +62,11 @@ TEST(FluidValidationQuick, LidDrivenCavityMatchesItsRecordedQuickValues) {
 
 TEST(FluidValidation, UnknownCaseSuggestsTheClosestName) {
   try {
-    (void)validation::run_case("poiseuile", true);
+    (void)validation::run_case("lid-driven-cavty", true);
     FAIL() << "expected velum::Error";
   } catch (const velum::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("did you mean 'poiseuille'"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("did you mean 'lid-driven-cavity'"), std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(validation::case_names().size(), 4u);
+  EXPECT_EQ(validation::case_names().size(), 3u);
 }
