@@ -64,38 +64,6 @@ double rms_pressure_error(const NavierStokes<Dim>& ns,
 
 } // namespace
 
-TaylorGreenErrors taylor_green_2d_run(int n, double dt, double t_end, double nu, double amp,
-                                      bool semi_discrete, ViscousSolver viscous) {
-  GridSpec<2> g = GridSpec<2>::box({n, n}, {{2 * kPi, 2 * kPi}});
-  NavierStokes<2> ns(g, quick_params(nu, dt, viscous));
-  auto vel = [nu, amp](const Vec<2>& x, double t) {
-    const double f = amp * std::exp(-2.0 * nu * t);
-    return Vec<2>{{std::sin(x[0]) * std::cos(x[1]) * f, -std::cos(x[0]) * std::sin(x[1]) * f}};
-  };
-  auto pre = [nu, amp](const Vec<2>& x, double t) {
-    const double f = amp * std::exp(-2.0 * nu * t);
-    return 0.25 * (std::cos(2 * x[0]) + std::cos(2 * x[1])) * f * f;
-  };
-  // p is staggered in time: the initial value is p^{-1/2} = p(-dt/2) (method (F.12)).
-  ns.set_initial([&](const Vec<2>& x) { return vel(x, 0.0); },
-                 [&](const Vec<2>& x) { return pre(x, -0.5 * dt); });
-  TaylorGreenErrors e;
-  const long steps = std::lround(t_end / dt);
-  for (long s = 0; s < steps; ++s) {
-    ns.step();
-    e.max_div_number = std::max(e.max_div_number, ns.stats().div_number);
-  }
-  const double t = ns.time();
-  e.steps = steps;
-  // Semi-discrete: each mode has wavenumber 1 per axis; the discrete Laplacian scales its decay
-  // rate by kappa = (sin(h/2) / (h/2))^2 (method (F.27)).
-  const double h = 2 * kPi / n;
-  const double kappa = semi_discrete ? std::pow(std::sin(0.5 * h) / (0.5 * h), 2) : 1.0;
-  e.l2_u = rms_velocity_error<2>(ns, [&](const Vec<2>& x) { return vel(x, kappa * t); });
-  e.l2_p = rms_pressure_error<2>(ns, [&](const Vec<2>& x) { return pre(x, t - 0.5 * dt); });
-  return e;
-}
-
 TaylorGreenErrors beltrami_3d_run(int n, double dt, double t_end, double nu, double amp,
                                   bool semi_discrete, ViscousSolver viscous) {
   GridSpec<3> g = GridSpec<3>::box({n, n, n}, {{2 * kPi, 2 * kPi, 2 * kPi}});
@@ -152,61 +120,6 @@ void convergence_measurements(std::vector<Measurement>& out, const std::string& 
 }
 
 } // namespace
-
-std::vector<Measurement> taylor_green_2d(bool quick) {
-  std::vector<Measurement> out;
-  const std::string name = "taylor-green-2d";
-  // Space: nu = 0.1, U = 1 and a small dt so the time error (~1e-10) is far below the space error.
-  {
-    const std::vector<int> n = quick ? std::vector<int>{16, 32, 64} : std::vector<int>{32, 64, 128};
-    const double t_end = quick ? 0.5 : 1.0;
-    std::vector<std::string> labels;
-    for (int v : n) labels.push_back(std::to_string(v) + "^2");
-    convergence_measurements(
-        out, name, "grid", labels,
-        [&](std::size_t i) { return taylor_green_2d_run(n[i], 0.005, t_end, 0.1, 1.0); }, true,
-        true);
-  }
-  // Time: at the CFL limit the space error would hide the time error (their ratio is (nu dt/h)^2),
-  // so u is compared with the exact solution of the space-discrete equations (semi-discrete, F.27)
-  // and, at low Reynolds number (nu = 1, U = 0.05) where the time error dominates, u and p with
-  // the exact solution.
-  {
-    const int n = 128;
-    const std::vector<double> dt{0.2, 0.1, 0.05};
-    const std::vector<std::string> labels{"0.2", "0.1", "0.05"};
-    convergence_measurements(
-        out, name, "dt (U=0.05, nu=1, vs exact)", labels,
-        [&](std::size_t i) { return taylor_green_2d_run(n, dt[i], 1.0, 1.0, 0.05); }, true, true);
-    const int n2 = quick ? 32 : 64;
-    const double d0 = quick ? 0.08 : 0.04;
-    const std::vector<double> dt2{d0, d0 / 2, d0 / 4};
-    const std::vector<std::string> labels2{fmt::format("{:g}", dt2[0]), fmt::format("{:g}", dt2[1]),
-                                           fmt::format("{:g}", dt2[2])};
-    convergence_measurements(
-        out, name, "dt (U=1, nu=0.1, u vs semi-discrete)", labels2,
-        [&](std::size_t i) { return taylor_green_2d_run(n2, dt2[i], 1.0, 0.1, 1.0, true); }, true,
-        false);
-    // The factorised viscous solve (F.29) keeps both orders: its splitting error is O(dt^3) per
-    // step in delta form.
-    // u against the semi-discrete solution: for this mode (equal eigenvalues along x and y) a
-    // delta-form ADI step is exactly two CN half steps, so its time error at dt is CN's at dt/2,
-    // and against the exact solution the smallest dt would meet the space error.
-    convergence_measurements(
-        out, name, "dt (U=0.05, nu=1, u vs semi-discrete, p vs exact, ADI)", labels,
-        [&](std::size_t i) {
-          return taylor_green_2d_run(n, dt[i], 1.0, 1.0, 0.05, true, ViscousSolver::adi);
-        },
-        true, true);
-    convergence_measurements(
-        out, name, "dt (U=1, nu=0.1, u vs semi-discrete, ADI)", labels2,
-        [&](std::size_t i) {
-          return taylor_green_2d_run(n2, dt2[i], 1.0, 0.1, 1.0, true, ViscousSolver::adi);
-        },
-        true, false);
-  }
-  return out;
-}
 
 std::vector<Measurement> taylor_green_3d(bool quick) {
   std::vector<Measurement> out;
@@ -372,11 +285,10 @@ std::vector<Measurement> lid_driven_cavity(double re, int n) {
 }
 
 std::vector<std::string> case_names() {
-  return {"taylor-green-2d", "taylor-green-3d", "lid-driven-cavity"};
+  return {"taylor-green-3d", "lid-driven-cavity"};
 }
 
 std::vector<Measurement> run_case(const std::string& name, bool quick) {
-  if (name == "taylor-green-2d") return taylor_green_2d(quick);
   if (name == "taylor-green-3d") return taylor_green_3d(quick);
   if (name == "lid-driven-cavity") {
     // Quick: Re = 100 on 32^2 (reference.csv reports its deviations; velum validate --quick

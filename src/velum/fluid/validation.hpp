@@ -18,14 +18,6 @@ struct TaylorGreenErrors {
   long steps = 0;
 };
 
-/// 2D Taylor-Green vortex on [0, 2 pi]^2 (periodic), n^2 cells, fixed dt, viscosity nu, to t_end:
-/// u = U (sin x cos y, -cos x sin y) F, p = U^2 (cos 2x + cos 2y) F^2 / 4, F = exp(-2 nu t).
-/// With `semi_discrete`, u is compared with the exact solution of the spatially discrete equations
-/// instead (the same modes decaying at the discrete Laplacian's rate, docs/method/fluid.md §8),
-/// which isolates the time-integration error.
-TaylorGreenErrors taylor_green_2d_run(int n, double dt, double t_end, double nu,
-                                      double amplitude = 1.0, bool semi_discrete = false,
-                                      ViscousSolver viscous = ViscousSolver::exact);
 /// 3D: the Arnold-Beltrami-Childress (ABC) Beltrami flow on [0, 2 pi]^3 (periodic), A = B = C = 1:
 /// u = (sin z + cos y, sin x + cos z, sin y + cos x) e^{-nu t}, p = -|u|^2 / 2.
 TaylorGreenErrors beltrami_3d_run(int n, double dt, double t_end, double nu, double amplitude = 1.0,
@@ -34,7 +26,6 @@ TaylorGreenErrors beltrami_3d_run(int n, double dt, double t_end, double nu, dou
 
 /// Grid (n, 2n, 4n) and dt (dt, dt/2, dt/4) convergence: the error ratios per halving and the
 /// largest divergence; quick = smaller grids and shorter time.
-std::vector<Measurement> taylor_green_2d(bool quick);
 std::vector<Measurement> taylor_green_3d(bool quick);
 
 /// Lid-driven cavity at Reynolds number re (100 or 1000) on n^2 cells, run to a steady state: the
@@ -43,8 +34,7 @@ std::vector<Measurement> taylor_green_3d(bool quick);
 /// steady-state residuals and the largest divergence.
 std::vector<Measurement> lid_driven_cavity(double re, int n);
 
-/// The case names, as folders under validation/: taylor-green-2d, taylor-green-3d,
-/// lid-driven-cavity.
+/// The case names, as folders under validation/: taylor-green-3d, lid-driven-cavity.
 std::vector<std::string> case_names();
 
 /// Runs one case by name; quick = the CI variant (seconds), else the full case (lid-driven-cavity

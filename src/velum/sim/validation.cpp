@@ -52,8 +52,7 @@ const std::vector<ValidationCase>& validation_cases() {
         structure::validate_plate_bending_3d);
     add_data("inflated-ring");
     add_data("inflated-sphere");
-    add("taylor-green-2d", "2D Taylor-Green vortex: 2nd order in space and time",
-        fluid::validation::taylor_green_2d);
+    add_data("taylor-green-2d");
     add("taylor-green-3d", "3D ABC Beltrami flow: 2nd order in space and time",
         fluid::validation::taylor_green_3d);
     add_data("poiseuille");
