@@ -7,13 +7,10 @@
 
 #include <cmath>
 #include <fmt/format.h>
-#include <numbers>
 
 namespace velum::fluid::validation {
 
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 FluidParams quick_params(double nu, double dt, ViscousSolver viscous = ViscousSolver::exact) {
   FluidParams p;
@@ -26,129 +23,7 @@ FluidParams quick_params(double nu, double dt, ViscousSolver viscous = ViscousSo
   return p;
 }
 
-template <int Dim>
-double rms_velocity_error(const NavierStokes<Dim>& ns,
-                          const std::function<Vec<Dim>(const Vec<Dim>&)>& exact) {
-  double s = 0.0;
-  long count = 0;
-  for (int c = 0; c < Dim; ++c) {
-    const double* a = ns.u(c).data();
-    const Box<Dim> b = ns.unknowns(c);
-    s += sum_over_box(ns.layout(), b, [&](std::ptrdiff_t idx, const std::array<int, Dim>& I) {
-      const double e = a[idx] - exact(ns.position(c, I))[c];
-      return e * e;
-    });
-    count += b.size();
-  }
-  return std::sqrt(s / static_cast<double>(count));
-}
-
-template <int Dim>
-double rms_pressure_error(const NavierStokes<Dim>& ns,
-                          const std::function<double(const Vec<Dim>&)>& exact) {
-  const Box<Dim> b = ns.points(-1);
-  const double* a = ns.p().data();
-  const double cnt = static_cast<double>(b.size());
-  const double mean_num =
-      sum_over_box(ns.layout(), b, [&](std::ptrdiff_t idx, const auto&) { return a[idx]; }) / cnt;
-  const double mean_ex =
-      sum_over_box(ns.layout(), b,
-                   [&](std::ptrdiff_t, const auto& I) { return exact(ns.position(-1, I)); }) /
-      cnt;
-  const double s = sum_over_box(ns.layout(), b, [&](std::ptrdiff_t idx, const auto& I) {
-    const double e = (a[idx] - mean_num) - (exact(ns.position(-1, I)) - mean_ex);
-    return e * e;
-  });
-  return std::sqrt(s / cnt);
-}
-
 } // namespace
-
-TaylorGreenErrors beltrami_3d_run(int n, double dt, double t_end, double nu, double amp,
-                                  bool semi_discrete, ViscousSolver viscous) {
-  GridSpec<3> g = GridSpec<3>::box({n, n, n}, {{2 * kPi, 2 * kPi, 2 * kPi}});
-  NavierStokes<3> ns(g, quick_params(nu, dt, viscous));
-  auto vel = [nu, amp](const Vec<3>& x, double t) {
-    const double f = amp * std::exp(-nu * t);
-    return Vec<3>{{(std::sin(x[2]) + std::cos(x[1])) * f, (std::sin(x[0]) + std::cos(x[2])) * f,
-                   (std::sin(x[1]) + std::cos(x[0])) * f}};
-  };
-  auto pre = [&](const Vec<3>& x, double t) { return -0.5 * norm2(vel(x, t)); };
-  ns.set_initial([&](const Vec<3>& x) { return vel(x, 0.0); },
-                 [&](const Vec<3>& x) { return pre(x, -0.5 * dt); });
-  TaylorGreenErrors e;
-  const long steps = std::lround(t_end / dt);
-  for (long s = 0; s < steps; ++s) {
-    ns.step();
-    e.max_div_number = std::max(e.max_div_number, ns.stats().div_number);
-  }
-  const double t = ns.time();
-  e.steps = steps;
-  const double h = 2 * kPi / n;
-  const double kappa = semi_discrete ? std::pow(std::sin(0.5 * h) / (0.5 * h), 2) : 1.0;
-  e.l2_u = rms_velocity_error<3>(ns, [&](const Vec<3>& x) { return vel(x, kappa * t); });
-  e.l2_p = rms_pressure_error<3>(ns, [&](const Vec<3>& x) { return pre(x, t - 0.5 * dt); });
-  return e;
-}
-
-namespace {
-
-// The error ratios per halving (labels[i] -> labels[i + 1]) of u and/or p, and the largest
-// divergence number over the runs.
-template <class Run>
-void convergence_measurements(std::vector<Measurement>& out, const std::string& name,
-                              const std::string& what, const std::vector<std::string>& labels,
-                              Run run, bool u_rows, bool p_rows) {
-  std::vector<TaylorGreenErrors> e;
-  for (std::size_t i = 0; i < labels.size(); ++i) e.push_back(run(i));
-  double div = 0.0;
-  for (std::size_t i = 0; i < e.size(); ++i) {
-    logger("fluid")->info("{} {} {}: L2(u) = {:.4e}, L2(p) = {:.4e}, max div number {:.2e}", name,
-                          what, labels[i], e[i].l2_u, e[i].l2_p, e[i].max_div_number);
-    div = std::max(div, e[i].max_div_number);
-  }
-  for (std::size_t i = 0; i + 1 < e.size(); ++i) {
-    const std::string step = labels[i] + "->" + labels[i + 1];
-    if (u_rows)
-      out.push_back(
-          measured(fmt::format("L2(u) ratio, {} {}", what, step), e[i].l2_u / e[i + 1].l2_u));
-    if (p_rows)
-      out.push_back(
-          measured(fmt::format("L2(p) ratio, {} {}", what, step), e[i].l2_p / e[i + 1].l2_p));
-  }
-  out.push_back(measured(fmt::format("max |div u| h/U, {}", what), div));
-}
-
-} // namespace
-
-std::vector<Measurement> taylor_green_3d(bool quick) {
-  std::vector<Measurement> out;
-  const std::string name = "taylor-green-3d";
-  {
-    const std::vector<int> n = quick ? std::vector<int>{8, 16, 32} : std::vector<int>{16, 32, 64};
-    const double t_end = quick ? 0.2 : 0.5;
-    std::vector<std::string> labels;
-    for (int v : n) labels.push_back(std::to_string(v) + "^3");
-    convergence_measurements(
-        out, name, "grid", labels,
-        [&](std::size_t i) { return beltrami_3d_run(n[i], 0.01, t_end, 0.1, 1.0); }, true, true);
-  }
-  {
-    const int n = quick ? 16 : 32;
-    const std::vector<double> dt{0.4, 0.2, 0.1};
-    const std::vector<std::string> labels{"0.4", "0.2", "0.1"};
-    convergence_measurements(
-        out, name, "dt (U=0.05, nu=1, u vs semi-discrete, p vs exact)", labels,
-        [&](std::size_t i) { return beltrami_3d_run(n, dt[i], 1.2, 1.0, 0.05, true); }, true, true);
-    convergence_measurements(
-        out, name, "dt (U=0.05, nu=1, u vs semi-discrete, p vs exact, ADI)", labels,
-        [&](std::size_t i) {
-          return beltrami_3d_run(n, dt[i], 1.2, 1.0, 0.05, true, ViscousSolver::adi);
-        },
-        true, true);
-  }
-  return out;
-}
 
 namespace {
 
@@ -285,11 +160,10 @@ std::vector<Measurement> lid_driven_cavity(double re, int n) {
 }
 
 std::vector<std::string> case_names() {
-  return {"taylor-green-3d", "lid-driven-cavity"};
+  return {"lid-driven-cavity"};
 }
 
 std::vector<Measurement> run_case(const std::string& name, bool quick) {
-  if (name == "taylor-green-3d") return taylor_green_3d(quick);
   if (name == "lid-driven-cavity") {
     // Quick: Re = 100 on 32^2 (reference.csv reports its deviations; velum validate --quick
     // compares them with their recorded values, the fluid unit test holds them to 2 % of U_lid).

@@ -53,8 +53,7 @@ const std::vector<ValidationCase>& validation_cases() {
     add_data("inflated-ring");
     add_data("inflated-sphere");
     add_data("taylor-green-2d");
-    add("taylor-green-3d", "3D ABC Beltrami flow: 2nd order in space and time",
-        fluid::validation::taylor_green_3d);
+    add_data("taylor-green-3d");
     add_data("poiseuille");
     add_data("free-stream");
     add("lid-driven-cavity",

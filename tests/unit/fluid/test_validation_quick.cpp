@@ -24,7 +24,7 @@ TEST(FluidValidationQuick, TaylorGreen2D) {
   expect_all_pass(quick_rows("taylor-green-2d"));
 }
 TEST(FluidValidationQuick, Beltrami3D) {
-  expect_all_pass(velum::sim::judge_case("taylor-green-3d", validation::taylor_green_3d(true)));
+  expect_all_pass(quick_rows("taylor-green-3d"));
 }
 TEST(FluidValidationQuick, Poiseuille) {
   expect_all_pass(quick_rows("poiseuille"));
@@ -68,5 +68,5 @@ TEST(FluidValidation, UnknownCaseSuggestsTheClosestName) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'lid-driven-cavity'"), std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(validation::case_names().size(), 2u);
+  EXPECT_EQ(validation::case_names().size(), 1u);
 }
