@@ -50,14 +50,10 @@ const std::vector<ValidationCase>& validation_cases() {
     add_data("plate-bending-3d");
     add_data("inflated-ring");
     add_data("inflated-sphere");
-    add("taylor-green-2d", "2D Taylor-Green vortex: 2nd order in space and time",
-        fluid::validation::taylor_green_2d);
-    add("taylor-green-3d", "3D ABC Beltrami flow: 2nd order in space and time",
-        fluid::validation::taylor_green_3d);
-    add("poiseuille", "channel flow, body-force and inflow/outflow driven, exact to round-off",
-        fluid::validation::poiseuille);
-    add("free-stream", "uniform stream through an inflow/outflow box stays uniform",
-        fluid::validation::free_stream);
+    add_data("taylor-green-2d");
+    add_data("taylor-green-3d");
+    add_data("poiseuille");
+    add_data("free-stream");
     add("lid-driven-cavity",
         "Re = 100 (128²) vs Ghia, Ghia & Shin 1982; Re = 1000 (256²) vs Botella & Peyret 1998",
         [](bool quick) { return fluid::validation::run_case("lid-driven-cavity", quick); });

@@ -3,6 +3,7 @@
 // published table, validation/<case>/reference.csv) as `velum validate` judges it.
 #include "test_common.hpp"
 #include "velum/sim/validation.hpp"
+#include "velum/sim/validation_case_file.hpp"
 #include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
 
@@ -11,19 +12,25 @@
 using namespace velum::fluid;
 using velum::fluid::testing::expect_all_pass;
 
-namespace {} // namespace
+namespace {
+// The quick variant of a case as data (validation/<case>/validate.toml), judged.
+std::vector<velum::ValidationRow> quick_rows(const std::string& name) {
+  return velum::sim::judge_case(
+      name, velum::sim::measure_validation_case(velum::sim::validation_case_dir(name), true));
+}
+} // namespace
 
 TEST(FluidValidationQuick, TaylorGreen2D) {
-  expect_all_pass(velum::sim::judge_case("taylor-green-2d", validation::taylor_green_2d(true)));
+  expect_all_pass(quick_rows("taylor-green-2d"));
 }
 TEST(FluidValidationQuick, Beltrami3D) {
-  expect_all_pass(velum::sim::judge_case("taylor-green-3d", validation::taylor_green_3d(true)));
+  expect_all_pass(quick_rows("taylor-green-3d"));
 }
 TEST(FluidValidationQuick, Poiseuille) {
-  expect_all_pass(velum::sim::judge_case("poiseuille", validation::poiseuille(true)));
+  expect_all_pass(quick_rows("poiseuille"));
 }
 TEST(FluidValidationQuick, FreeStream) {
-  expect_all_pass(velum::sim::judge_case("free-stream", validation::free_stream(true)));
+  expect_all_pass(quick_rows("free-stream"));
 }
 
 TEST(FluidValidationQuick, LidDrivenCavityRe100Coarse) {
@@ -55,11 +62,11 @@ TEST(FluidValidationQuick, LidDrivenCavityMatchesItsRecordedQuickValues) {
 
 TEST(FluidValidation, UnknownCaseSuggestsTheClosestName) {
   try {
-    (void)validation::run_case("poiseuile", true);
+    (void)validation::run_case("lid-driven-cavty", true);
     FAIL() << "expected velum::Error";
   } catch (const velum::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("did you mean 'poiseuille'"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("did you mean 'lid-driven-cavity'"), std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(validation::case_names().size(), 5u);
+  EXPECT_EQ(validation::case_names().size(), 1u);
 }
