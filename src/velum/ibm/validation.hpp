@@ -1,8 +1,8 @@
 #pragma once
 /// \file Rigid-body runs of the immersed-boundary method (validation/<case>/SOURCE.md) for the
-/// parameter studies (bench/ibm_study.cpp), the tests and the measurements of cylinder-re40.
+/// parameter studies (bench/ibm_study.cpp) and the tests; the validation cases cylinder-re40,
+/// cylinder-re100, sphere-re100 and oscillating-cylinder are data (their validate.toml).
 /// Non-dimensional units: D = 1, U = 1, ρ_f = 1, ν = 1/Re.
-#include "velum/core/validation_row.hpp"
 #include "velum/ibm/forcing.hpp"
 
 #include <string>
@@ -104,13 +104,5 @@ struct OscillatingResult {
 };
 
 OscillatingResult oscillating_run(const OscillatingParams& p);
-
-/// The measurements of cylinder-re40 (validation/cylinder-re40/SOURCE.md), judged against
-/// validation/cylinder-re40/reference.csv by `velum validate`. Full: at the published band's
-/// resolution; quick: a coarse variant in seconds (its literature comparisons are reported and
-/// `velum validate --quick` compares them with their recorded values; its bounds are checked).
-/// cylinder-re100, sphere-re100 and oscillating-cylinder are cases as data (their
-/// validate.toml); the runs above serve the parameter studies (bench/ibm_study.cpp) and tests.
-std::vector<Measurement> cylinder_re40(bool quick);
 
 } // namespace velum::ibm

@@ -221,14 +221,30 @@ config::Section build() {
   probe.add_string("membrane").default_value("").doc("membrane name (default: the first)");
   probe.add_string("body").default_value("").doc(
       "rigid-body name instead of a membrane: quantity hydro_force, force_coefficient, "
-      "hydro_moment, position, velocity or acceleration (of the body's centre), or "
-      "enclosed_volume (of a closed mesh; 2D: area per unit span; one column, the probe's name)");
+      "hydro_moment, position, velocity or acceleration (of the body's centre), "
+      "enclosed_volume (of a closed mesh; 2D: area per unit span; one column, the probe's name), "
+      "or slip (RMS and max over the body's markers of |u(X_l) − U_l| after the step)");
   probe
-      .add_choice("quantity",
-                  {"position", "displacement", "velocity", "kinetic_energy", "potential_energy",
-                   "total_energy", "hydro_force", "force_coefficient", "hydro_moment",
-                   "hydro_power", "hydro_work", "fluid_velocity", "fluid_pressure", "self_contact",
-                   "slip", "membrane_gap", "shape", "acceleration", "enclosed_volume"})
+      .add_choice("quantity", {"position",
+                               "displacement",
+                               "velocity",
+                               "kinetic_energy",
+                               "potential_energy",
+                               "total_energy",
+                               "hydro_force",
+                               "force_coefficient",
+                               "hydro_moment",
+                               "hydro_power",
+                               "hydro_work",
+                               "fluid_velocity",
+                               "fluid_pressure",
+                               "self_contact",
+                               "slip",
+                               "membrane_gap",
+                               "shape",
+                               "acceleration",
+                               "enclosed_volume",
+                               "recirculation_length"})
       .doc("what to record; force_coefficient = 2 F / (ρ_f U² L_ref) of the hydrodynamic force; "
            "hydro_moment (bodies) = the fluid's moment about the body's centre (z in 2D); "
            "hydro_work = the fluid's work on the membrane since t = 0, Σ F·Δx per step (equals "
@@ -247,7 +263,10 @@ config::Section build() {
            "(3D: a_mid,) a_min, the enclosed area (2D, per unit span) or volume (3D), the "
            "centroid, and spin: the membrane's rotation rate about z through the centroid "
            "[rad/s] (least squares over the nodes; the tank-treading rate), and mean_radius: the "
-           "nodes' mean distance from their mean position [m]");
+           "nodes' mean distance from their mean position [m]; recirculation_length (fluid): the "
+           "length of the reversed flow behind a body along +x from `point` (e.g. the rear "
+           "stagnation point on the axis) [m]: walking in steps of h/8, the distance to where u_x "
+           "turns from negative back to non-negative (0 when it does not, within `extent`)");
   probe.add_float("reference_speed")
       .greater_than(0)
       .default_value(1.0)
@@ -263,7 +282,10 @@ config::Section build() {
   probe.add_float("radius").greater_than(0).default_value(0.1).unit("m").doc(
       "self_contact: rest separation below which triangle pairs are neighbours");
   probe.add_float_array("point").length(2, 3).optional().unit("m").doc(
-      "fluid probes: the sampled point");
+      "fluid probes: the sampled point (recirculation_length: where the walk along +x starts)");
+  probe.add_float("extent").at_least(0).default_value(0.0).unit("m").doc(
+      "recirculation_length: how far along +x from `point` the walk looks (0: to the x_max "
+      "face)");
   auto& summary = s.section("summary", "Metrics of probe histories written to summary.json");
   summary.add_float("t_start").default_value(0.0).unit("s").doc(
       "analyse probe histories from this time");

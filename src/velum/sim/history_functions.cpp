@@ -61,6 +61,11 @@ double history_function(const HistoryCall& call, const std::vector<double>& t,
         t, h, column(call.columns[1]), column(call.columns[2]), call.numbers[1], call.numbers[0]);
     return fn == "morison_cd" ? f.cd : f.ci;
   }
+  if (fn == "value_at") { // the last sample at t <= t0, scanning back from the end
+    for (std::size_t k = t.size(); k-- > 0;)
+      if (t[k] <= call.numbers[0]) return h[k];
+    return h.front();
+  }
   const int periods = call.numbers.size() > 1 ? static_cast<int>(call.numbers[1]) : 0;
   if (fn == "period_mean") {
     const auto s = analyse_signal(t, column(call.columns[1]), call.numbers[0], periods);

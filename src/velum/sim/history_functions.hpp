@@ -4,8 +4,8 @@
 /// `t_begin`, `t_end`), `period_mean`, `half_range`, `window_mean`, `power_balance`,
 /// `correlation`, the oscillation from its extremes (`extreme_mean`, `extreme_amplitude`,
 /// `extreme_frequency`) and the immersed-body statistics (`shedding_mean`, `shedding_amplitude`,
-/// `shedding_frequency`, `sample_mean`, `morison_cd`, `morison_ci`), evaluated on a run's sampled
-/// probe histories.
+/// `shedding_frequency`, `sample_mean`, `morison_cd`, `morison_ci`) and `value_at`, evaluated on a
+/// run's sampled probe histories.
 #include "velum/sim/validation_expression.hpp"
 
 #include <functional>

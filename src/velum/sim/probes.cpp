@@ -237,27 +237,36 @@ void sample_hydro_power(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& ro
   row.push_back(pw);
 }
 
-// The no-slip residual of the last forcing (C.3): the fluid velocity after the whole step
-// (projection included) at the markers the forcing used, against their targets.
+// The no-slip residual (C.3, I.16): RMS and max over the markers at `x` of |u(X_l) − U_l|, the
+// fluid velocity after the whole step (projection included) against the targets `target`.
 template <int Dim>
-void sample_slip(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+void push_slip(const ibm::DirectForcing<Dim>& forcing, std::span<const Vec<Dim>> x,
+               std::span<const Vec<Dim>> target, Row& row) {
   double rms = 0.0, mx = 0.0;
-  const auto* forcing = at.coupling->forcing();
-  const auto& work = at.coupling->marker_work();
-  if (forcing && !work.empty()) {
-    const auto& w = work[static_cast<std::size_t>(p.membrane)];
-    if (!w.position.empty() && at.step > 0) {
-      const auto u = forcing->interpolate_velocity(w.position);
-      for (std::size_t l = 0; l < u.size(); ++l) {
-        const double e = norm(u[l] - w.velocity[l]);
-        rms += e * e;
-        mx = std::max(mx, e);
-      }
-      rms = std::sqrt(rms / static_cast<double>(u.size()));
+  if (!x.empty()) {
+    const auto u = forcing.interpolate_velocity(x);
+    for (std::size_t l = 0; l < u.size(); ++l) {
+      const double e = norm(u[l] - target[l]);
+      rms += e * e;
+      mx = std::max(mx, e);
     }
+    rms = std::sqrt(rms / static_cast<double>(u.size()));
   }
   row.push_back(rms);
   row.push_back(mx);
+}
+
+// A membrane's no-slip residual at the markers its last forcing used; zero before the first step.
+template <int Dim>
+void sample_slip(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  const auto* forcing = at.coupling->forcing();
+  const auto& work = at.coupling->marker_work();
+  if (forcing && !work.empty() && at.step > 0) {
+    const auto& w = work[static_cast<std::size_t>(p.membrane)];
+    push_slip<Dim>(*forcing, w.position, w.velocity, row);
+  } else {
+    row.insert(row.end(), {0.0, 0.0});
+  }
 }
 
 // Intersecting triangle pairs and the smallest gap between parts `radius` apart at rest (3D).
@@ -302,6 +311,45 @@ void prepare_shape(const config::Node& p, const ProbeTargets<Dim>& tg, ProbeSpec
   } catch (const Error& e) {
     p.fail("quantity", fmt::format("shape of membrane '{}': {}", setup.name, e.what()));
   }
+}
+
+// recirculation_length: the reversed-flow region behind a body on the line through `point`
+// along +x. The walk samples u_x from `point` in steps of h/8 (h the grid spacing along x) while
+// x < walk_end, and returns the distance from `point` to where u_x turns from negative back to
+// non-negative (linear interpolation between the two samples); 0 when u_x does not turn negative,
+// or does not turn back, before the walk ends. The point advances by repeated addition of the step,
+// as the immersed-body validations sampled it (validation/cylinder-re40/SOURCE.md).
+template <int Dim>
+void sample_recirculation(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  const double dx = 0.125 * at.fluid->grid().spacing[0];
+  Vec<Dim> x = point_of<Dim>(p);
+  const double x0 = x[0];
+  bool negative = false;
+  double x_prev = x0, u_prev = 0.0;
+  for (; x[0] < p.walk_end; x[0] += dx) {
+    const double u = at.fluid->sample_velocity(x)[0];
+    if (u < 0.0) negative = true;
+    if (negative && u >= 0.0) {
+      const double xs = x_prev + (x[0] - x_prev) * (-u_prev) / (u - u_prev);
+      row.push_back(xs - x0);
+      return;
+    }
+    x_prev = x[0];
+    u_prev = u;
+  }
+  row.push_back(0.0);
+}
+// Where the walk ends: `extent` metres along +x from `point` (0: the domain's x_max face).
+template <int Dim>
+void prepare_recirculation(const config::Node& p, const ProbeTargets<Dim>& tg, ProbeSpec& s) {
+  const fluid::GridSpec<Dim>& g = *tg.grid;
+  const double face = g.origin[0] + g.length()[0];
+  const double extent = p.get<double>("extent");
+  s.walk_end = extent > 0.0 ? s.point[0] + extent : face;
+  if (s.walk_end > face && !g.periodic(0))
+    p.fail("extent", fmt::format("the walk from x = {:g} m ends at {:g} m, beyond the x_max face "
+                                 "at {:g} m",
+                                 s.point[0], s.walk_end, face));
 }
 
 // The quantities of membranes and of the fluid, in the schema's order.
@@ -383,6 +431,9 @@ const std::vector<Quantity<Dim>>& quantities() {
           .prepared_by(prepare_membrane_gap<Dim>),
       Quantity<Dim>{"shape", Target::membrane, shape_columns<Dim>(), sample_shape<Dim>}.prepared_by(
           prepare_shape<Dim>),
+      Quantity<Dim>{"recirculation_length", Target::fluid, {}, sample_recirculation<Dim>}
+          .needing_fluid("a fluid probe")
+          .prepared_by(prepare_recirculation<Dim>),
   };
   return table;
 }
@@ -391,6 +442,23 @@ const std::vector<Quantity<Dim>>& quantities() {
 template <int Dim>
 void sample_body_force(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
   push_force(at.coupling->body_loads()[static_cast<std::size_t>(p.body)].force, p, row);
+}
+
+// A body's no-slip residual at its markers (placed at the step's end, I.14); zero before the
+// first step.
+template <int Dim>
+void sample_body_slip(const ProbeSources<Dim>& at, const ProbeSpec& p, Row& row) {
+  const auto* forcing = at.coupling->forcing();
+  const auto* m = at.coupling->markers();
+  if (forcing == nullptr || m == nullptr || at.step == 0) {
+    row.insert(row.end(), {0.0, 0.0});
+    return;
+  }
+  const auto b = static_cast<std::size_t>(at.bodies[static_cast<std::size_t>(p.body)].body.index());
+  const auto first = static_cast<std::size_t>(m->body_first[b]);
+  const auto n = static_cast<std::size_t>(m->body_count[b]);
+  push_slip<Dim>(*forcing, std::span(m->position).subspan(first, n),
+                 std::span(m->velocity).subspan(first, n), row);
 }
 
 // The quantities of rigid bodies, in the order their message lists them.
@@ -425,6 +493,7 @@ const std::vector<BodyQuantity<Dim>>& body_quantities() {
        [](const Sources& at, const ProbeSpec& p, Row& row) {
          row.push_back(at.bodies[static_cast<std::size_t>(p.body)].body.enclosed_volume());
        }},
+      {"slip", {"rms", "max"}, sample_body_slip<Dim>},
   };
   return table;
 }
@@ -513,6 +582,7 @@ ProbeSet<Dim>::ProbeSet(const std::vector<config::Node>& tables, const ProbeTarg
       if (const int d = fluid::outside_axis(g, point_of<Dim>(s)); d >= 0)
         p.fail("point", fmt::format("outside the domain along {} ([{:g}, {:g}] m, not periodic)",
                                     axis_name(d), g.origin[d], g.origin[d] + g.length()[d]));
+      if (q->prepare) q->prepare(p, tg, s);
       s.prefix = p.get<std::string>("name");
       if (s.prefix.empty()) s.prefix = fmt::format("{}({})", s.quantity, fmt::join(pt, ","));
       add(std::move(s), q->columns, q->sample);

@@ -27,9 +27,11 @@ struct ProbeSpec {
   int body = -1;                 ///< index into the simulation's rigid bodies (-1: none)
   std::string quantity;          ///< position | displacement | velocity | *_energy | fluid_*
   std::vector<int> nodes;        ///< nodes averaged (one node or a patch)
-  std::array<double, 3> point{}; ///< fluid probes (quantity fluid_*): the sampled point
+  std::array<double, 3> point{}; ///< fluid probes: the sampled point (recirculation_length: the
+                                 ///< walk's start)
   double coefficient_of = 0.0;   ///< force_coefficient: ρ_f U² L_ref (0: the force itself)
   double radius = 0.0;           ///< self_contact: rest separation of non-adjacent parts
+  double walk_end = 0.0;         ///< recirculation_length: x where the walk along +x ends [m]
 };
 
 /// What the probes are checked against when they are read.

@@ -4,7 +4,6 @@
 #include "velum/core/error.hpp"
 
 #include "velum/fluid/validation.hpp"
-#include "velum/ibm/validation.hpp"
 #include "velum/sim/validation_case_file.hpp"
 #include "velum/sim/validation_checker.hpp"
 #include "velum/sim/validation_data.hpp"
@@ -63,8 +62,7 @@ const std::vector<ValidationCase>& validation_cases() {
     add("lid-driven-cavity",
         "Re = 100 (128²) vs Ghia, Ghia & Shin 1982; Re = 1000 (256²) vs Botella & Peyret 1998",
         [](bool quick) { return fluid::validation::run_case("lid-driven-cavity", quick); });
-    add("cylinder-re40", "steady flow past a fixed cylinder, Re = 40: Cd and wake length",
-        ibm::cylinder_re40);
+    add_data("cylinder-re40");
     add_data("cylinder-re100");
     add_data("sphere-re100");
     add_data("oscillating-cylinder");

@@ -40,7 +40,8 @@ constexpr HistoryFunction kHistoryFunctions[] = {{"final", 1, 0, 0},
                                                  {"shedding_frequency", 1, 1, 1},
                                                  {"sample_mean", 1, 1, 1},
                                                  {"morison_cd", 3, 2, 2},
-                                                 {"morison_ci", 3, 2, 2}};
+                                                 {"morison_ci", 3, 2, 2},
+                                                 {"value_at", 1, 1, 1}};
 
 // Recursive descent over the grammar of validation_expression.hpp.
 class Parser {

@@ -33,7 +33,9 @@
 ///   of CL, the step-weighted mean of CD over them, CL's half peak-to-peak and frequency there;
 ///   `sample_mean(COL, t0)`: the plain mean of the samples; `morison_cd(CD, U, A, t0, V)`,
 ///   `morison_ci(CD, U, A, t0, V)`: the least-squares Morison fit CD = −C_d U|U| − C_i 2 V A of
-///   a body of volume V (D = U = ρ = 1) moving with velocity U and acceleration A.
+///   a body of volume V (D = U = ρ = 1) moving with velocity U and acceleration A;
+/// - `value_at(COL, t0)`: the last sample at t <= t0 (the first sample when none is), e.g. the
+///   drift of a steady run, `abs(final(cd.x) - value_at(cd.x, case.run.end_time - 5))`.
 /// Evaluated in double precision in exactly the order written, so an expression reproduces the
 /// C++ it replaces bit for bit when it is written in the same order.
 #include <functional>

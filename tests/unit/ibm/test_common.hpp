@@ -1,5 +1,6 @@
 #pragma once
 // Shared helpers for the ibm tests.
+#include "velum/core/validation_row.hpp"
 #include "velum/fluid/navier_stokes.hpp"
 #include "velum/ibm/validation.hpp"
 

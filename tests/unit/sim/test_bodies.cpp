@@ -11,45 +11,65 @@
 
 #include "run_test_util.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <numeric>
 #include <string>
 
 using namespace velum;
 
+namespace {
+constexpr const char* kOscillating =
+    "{ kind = \"oscillating\", direction = [1.0, 0.0], amplitude = "
+    "0.8, frequency = 0.2, phase = 0.5 }";
+
+// The oscillating cylinder of test::rigid_body_case(kOscillating) built by hand on its own fluid
+// (the case's [fluid] table), stepped with ibm::step_with_bodies beside the case's simulation.
+struct HandBuiltCylinder {
+  explicit HandBuiltCylinder(const config::Node& fl)
+      : ns(fluid::grid_from_config<2>(fl), params(fl)),
+        forcing(ns, sim::forcing_params_from_config(fl)) {
+    ns.set_initial([](const Vec2&) { return Vec2{}; });
+    ibm::RigidMotion<2> m;
+    m.type = ibm::MotionType::oscillating;
+    m.direction = Vec2{{1.0, 0.0}};
+    m.amplitude = 0.8;
+    m.frequency = 0.2;
+    m.phase = 0.5;
+    bodies.emplace_back("cyl", mesh::circle(35, Vec2{}, 0.5), Vec2{}, m);
+    bodies[0].add_markers(markers, 0.1, ibm::MarkerPlacement::cell_centres, 0.3);
+  }
+  static fluid::FluidParams params(const config::Node& fl) {
+    fluid::FluidParams fp = fluid::fluid_params_from_config<2>(fl);
+    fp.dt = 0.01;
+    fp.store_predictor = true;
+    return fp;
+  }
+  std::vector<ibm::BodyLoad<2>> step() {
+    return ibm::step_with_bodies(ns, forcing, markers, bodies);
+  }
+
+  fluid::NavierStokes<2> ns;
+  ibm::DirectForcing<2> forcing;
+  std::vector<ibm::RigidBody<2>> bodies;
+  ibm::Markers<2> markers;
+};
+} // namespace
+
 TEST(Bodies, CaseFileBodyRunsTheIbmStepSequence) {
   // An oscillating cylinder (the internal-fluid term (I.12) is active) from the case file, against
   // the same body built by hand and stepped with ibm::step_with_bodies on the same fluid.
-  const auto c = config::load_string(
-      sim::case_schema(),
-      test::rigid_body_case("{ kind = \"oscillating\", direction = [1.0, 0.0], amplitude = "
-                            "0.8, frequency = 0.2, phase = 0.5 }"),
-      "oscillating");
+  const auto c =
+      config::load_string(sim::case_schema(), test::rigid_body_case(kOscillating), "oscillating");
   sim::Simulation<2> s(c, ".");
   ASSERT_EQ(s.bodies().size(), 1u);
 
-  const config::Node& fl = c["fluid"];
-  fluid::FluidParams fp = fluid::fluid_params_from_config<2>(fl);
-  fp.dt = 0.01;
-  fp.store_predictor = true;
-  fluid::NavierStokes<2> ns(fluid::grid_from_config<2>(fl), fp);
-  ns.set_initial([](const Vec2&) { return Vec2{}; });
-  ibm::DirectForcing<2> forcing(ns, sim::forcing_params_from_config(fl));
-  ibm::RigidMotion<2> m;
-  m.type = ibm::MotionType::oscillating;
-  m.direction = Vec2{{1.0, 0.0}};
-  m.amplitude = 0.8;
-  m.frequency = 0.2;
-  m.phase = 0.5;
-  std::vector<ibm::RigidBody<2>> bodies;
-  bodies.emplace_back("cyl", mesh::circle(35, Vec2{}, 0.5), Vec2{}, m);
-  ibm::Markers<2> markers;
-  bodies[0].add_markers(markers, 0.1, ibm::MarkerPlacement::cell_centres, 0.3);
-
+  HandBuiltCylinder h(c["fluid"]);
   double fmax = 0.0;
   for (int k = 0; k < 12; ++k) {
-    const auto ref = ibm::step_with_bodies(ns, forcing, markers, bodies);
+    const auto ref = h.step();
     s.step(1.0);
     const auto& got = s.body_loads()[0];
     fmax = std::max(fmax, norm(ref[0].force));
@@ -59,7 +79,7 @@ TEST(Bodies, CaseFileBodyRunsTheIbmStepSequence) {
     EXPECT_NEAR(got.moment[2], ref[0].moment[2], 1e-10) << "step " << k;
   }
   EXPECT_GT(fmax, 0.1); // the body accelerates the fluid: a load to compare
-  EXPECT_NEAR(s.time(), ns.time(), 1e-12);
+  EXPECT_NEAR(s.time(), h.ns.time(), 1e-12);
 }
 
 TEST(Bodies, RotatingCylinderProbesARetardingMomentAndNoNetForce) {
@@ -187,8 +207,7 @@ TEST(Bodies, FftPlanningKeysReachTheFluidParameters) {
 TEST(Bodies, AccelerationAndEnclosedVolumeProbesAreThoseOfTheBody) {
   // The Morison fit of validation/oscillating-cylinder reads the prescribed acceleration and the
   // enclosed volume (the 35-gon's area) from probes: they are the body's own, sample by sample.
-  std::string text = test::rigid_body_case("{ kind = \"oscillating\", direction = [1.0, 0.0], "
-                                           "amplitude = 0.8, frequency = 0.2, phase = 0.5 }");
+  std::string text = test::rigid_body_case(kOscillating);
   text += "[[probe]]\nname = \"acc\"\nbody = \"cyl\"\nquantity = \"acceleration\"\n"
           "[[probe]]\nname = \"vol\"\nbody = \"cyl\"\nquantity = \"enclosed_volume\"\n";
   const auto c = config::load_string(sim::case_schema(), text, "oscillating");
@@ -231,4 +250,36 @@ TEST(Bodies, TheInitialPerturbationIsAGaussianBumpOnTheUniformVelocity) {
   const std::string msg =
       test::error_of([&] { (void)fluid::initial_velocity_from_config<2>(no_centre["fluid"]); });
   EXPECT_NE(msg.find("centre"), std::string::npos) << msg;
+}
+
+TEST(Bodies, TheSlipProbeIsTheNoSlipResidualAtTheBodysMarkers) {
+  // The probe's max and RMS of |u(X_l) − U_l| after each step against the same body stepped by
+  // hand and its markers interpolated in the fluid after the step; zero at t = 0.
+  const auto c = config::load_string(sim::case_schema(),
+                                     test::rigid_body_case(kOscillating) +
+                                         "[[probe]]\nname = \"slip\"\nbody = \"cyl\"\n"
+                                         "quantity = \"slip\"\n",
+                                     "oscillating");
+  sim::Simulation<2> s(c, ".");
+  s.run(test::temp_dir("bodies_slip"));
+  const auto& smax = s.history("slip.max");
+  const auto& srms = s.history("slip.rms");
+  ASSERT_GT(smax.size(), 12u);
+  EXPECT_EQ(smax[0], 0.0);
+  EXPECT_EQ(srms[0], 0.0);
+  HandBuiltCylinder h(c["fluid"]);
+  double seen = 0.0;
+  for (std::size_t k = 1; k <= 12; ++k) {
+    (void)h.step();
+    std::vector<double> e;
+    const auto u = h.forcing.interpolate_velocity(h.markers.position);
+    for (std::size_t l = 0; l < u.size(); ++l) e.push_back(norm(u[l] - h.markers.velocity[l]));
+    const double mx = *std::max_element(e.begin(), e.end());
+    const double rms = std::sqrt(std::inner_product(e.begin(), e.end(), e.begin(), 0.0) /
+                                 static_cast<double>(e.size()));
+    EXPECT_NEAR(smax[k], mx, 1e-10) << "step " << k;
+    EXPECT_NEAR(srms[k], rms, 1e-10) << "step " << k;
+    seen = std::max(seen, mx);
+  }
+  EXPECT_GT(seen, 1e-3); // a moving body leaves a residual to compare
 }

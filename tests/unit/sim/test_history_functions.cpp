@@ -108,3 +108,17 @@ TEST(HistoryFunctions, TheMorisonFitRecoversItsCoefficients) {
   EXPECT_NEAR(s.call("morison_cd", {"cd", "u", "a"}, {5.0, V}), 2.1, 1e-12);
   EXPECT_NEAR(s.call("morison_ci", {"cd", "u", "a"}, {5.0, V}), 1.5, 1e-12);
 }
+
+TEST(HistoryFunctions, ValueAtIsTheLastSampleAtOrBeforeItsTime) {
+  // Samples at t = 0, 0.3, 0.6, ..., 3: the value at t = 1 is the one sampled at t = 0.9, at
+  // t = 1.2 the one at 1.2, after the end the last; before the first sample, the first.
+  Signals s;
+  for (int k = 0; k <= 10; ++k) {
+    s.t.push_back(0.3 * k);
+    s.col["y"].push_back(10.0 + k);
+  }
+  EXPECT_EQ(s.call("value_at", {"y"}, {1.0}), 13.0);
+  EXPECT_EQ(s.call("value_at", {"y"}, {0.3 * 4}), 14.0);
+  EXPECT_EQ(s.call("value_at", {"y"}, {5.0}), 20.0);
+  EXPECT_EQ(s.call("value_at", {"y"}, {-1.0}), 10.0);
+}

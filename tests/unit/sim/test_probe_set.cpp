@@ -2,6 +2,8 @@
 // quantity asked of the wrong target is refused at its key.
 #include "velum/config/load.hpp"
 #include "velum/sim/case_schema.hpp"
+#include "velum/sim/fsi_coupling.hpp"
+#include "velum/sim/probes.hpp"
 #include "velum/sim/simulation.hpp"
 
 #include "run_test_util.hpp"
@@ -70,6 +72,9 @@ point = [0.25, 0.5]
 name = "u"
 quantity = "fluid_velocity"
 point = [0.25, 0.5]
+[[probe]]
+quantity = "recirculation_length"
+point = [0.25, 0.5]
 )");
   const std::vector<std::string> expected{"time",
                                           "ring.position.node3.x",
@@ -90,7 +95,8 @@ point = [0.25, 0.5]
                                           "ring.shape.mean_radius",
                                           "fluid_pressure(0.25,0.5)",
                                           "u.x",
-                                          "u.y"};
+                                          "u.y",
+                                          "recirculation_length(0.25,0.5)"};
   EXPECT_EQ(cols, expected);
 }
 
@@ -138,7 +144,55 @@ quantity = "total_energy"
                           "cyl.toml");
   const std::string e = test::error_of([&] { sim::Simulation<2> s(c, ".", sim::Build::check); });
   EXPECT_NE(e.find("a body probe records one of hydro_force, force_coefficient, hydro_moment, "
-                   "position, velocity, acceleration, enclosed_volume, not 'total_energy'"),
+                   "position, velocity, acceleration, enclosed_volume, slip, not 'total_energy'"),
+            std::string::npos)
+      << e;
+}
+
+namespace {
+// recirculation_length probes on the axis y = 0, one per (start x, extent) of `walks`, sampled
+// on the field u = (x − 2, −y) (no step taken) of the box [0, 4] × [−0.5, 0.5], h = 1/16,
+// inflow at x_min, outflow at x_max; the probes' values in column order.
+std::vector<double> recirculation_of(const std::vector<std::pair<double, double>>& walks) {
+  std::string text = "dimension = 2\n[run]\nend_time = 0.1\ndt = 0.01\n";
+  for (const auto& [x0, extent] : walks)
+    text += "[[probe]]\nquantity = \"recirculation_length\"\npoint = [" + std::to_string(x0) +
+            ", 0.0]\nextent = " + std::to_string(extent) + "\n";
+  const auto c = config::load_string(sim::case_schema(), text, "wake.toml");
+  auto grid = fluid::GridSpec<2>::box({64, 16}, {{4.0, 1.0}}, {{0.0, -0.5}});
+  grid.face(0, 0).type = fluid::BcType::inflow;
+  grid.face(0, 1).type = fluid::BcType::outflow;
+  grid.face(1, 0).type = grid.face(1, 1).type = fluid::BcType::slip;
+  const sim::ProbeSet<2> set(c.array("probe"),
+                             {.membranes = {}, .bodies = {}, .grid = &grid, .fluid_density = 1.0});
+  fluid::FluidParams fp;
+  fp.dt = 0.01;
+  fp.fft.rigor = fluid::FftRigor::estimate;
+  fp.fft.wisdom_file = "none";
+  fluid::NavierStokes<2> ns(grid, fp);
+  ns.set_initial([](const Vec2& x) { return Vec2{{x[0] - 2.0, -x[1]}}; }, {}, 0.0, false);
+  sim::FsiCoupling<2> coupling({}, {}, &ns);
+  const auto row = set.sample(
+      {.time = 0.0, .step = 0, .membranes = {}, .bodies = {}, .coupling = &coupling, .fluid = &ns});
+  return {row.begin() + 1, row.end()};
+}
+} // namespace
+
+TEST(ProbeSet, TheRecirculationLengthEndsWhereTheAxialVelocityTurnsBackToPositive) {
+  // u_x = x − 2 is negative from the start at x = 0.5 up to x = 2 (multilinear interpolation is
+  // exact for a linear field): a length of 1.5. Started at x = 2.5, u_x never turns negative:
+  // 0; a walk of 1 from x = 0.5 ends inside the reversed flow: 0.
+  const auto v = recirculation_of({{0.5, 0.0}, {2.5, 0.0}, {0.5, 1.0}});
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_NEAR(v[0], 1.5, 1e-12);
+  EXPECT_EQ(v[1], 0.0);
+  EXPECT_EQ(v[2], 0.0);
+}
+
+TEST(ProbeSet, ARecirculationWalkBeyondTheOutflowFaceIsRefusedAtItsExtent) {
+  const std::string e = test::error_of([] { (void)recirculation_of({{0.5, 4.0}}); });
+  EXPECT_NE(e.find("extent"), std::string::npos) << e;
+  EXPECT_NE(e.find("the walk from x = 0.5 m ends at 4.5 m, beyond the x_max face at 4 m"),
             std::string::npos)
       << e;
 }
