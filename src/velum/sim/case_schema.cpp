@@ -242,8 +242,9 @@ config::Section build() {
   probe.add_string("membrane").default_value("").doc("membrane name (default: the first)");
   probe.add_string("body").default_value("").doc(
       "rigid-body name instead of a membrane: quantity hydro_force, force_coefficient, "
-      "hydro_moment, position, velocity or acceleration (of the body's centre), or "
-      "enclosed_volume (of a closed mesh; 2D: area per unit span; one column, the probe's name)");
+      "hydro_moment, position, velocity or acceleration (of the body's centre), "
+      "enclosed_volume (of a closed mesh; 2D: area per unit span; one column, the probe's name), "
+      "or slip (RMS and max over the body's markers of |u(X_l) − U_l| after the step)");
   // The quantities of sim/probes.cpp; then those over the whole fluid grid.
   std::vector<std::string> quantities{
       "position",     "displacement",   "velocity",          "kinetic_energy", "potential_energy",
@@ -251,6 +252,7 @@ config::Section build() {
       "hydro_work",   "fluid_velocity", "fluid_pressure",    "self_contact",   "slip",
       "membrane_gap", "shape",          "acceleration",      "enclosed_volume"};
   quantities.insert(quantities.end(), {"fluid_divergence", "fluid_error", "poiseuille_error"});
+  quantities.push_back("recirculation_length");
   probe.add_choice("quantity", quantities)
       .doc("what to record; force_coefficient = 2 F / (ρ_f U² L_ref) of the hydrodynamic force; "
            "hydro_moment (bodies) = the fluid's moment about the body's centre (z in 2D); "
@@ -271,7 +273,11 @@ config::Section build() {
            "centroid, and spin: the membrane's rotation rate about z through the centroid "
            "[rad/s] (least squares over the nodes; the tank-treading rate), and mean_radius: the "
            "nodes' mean distance from their mean position [m]; fluid_divergence, fluid_error, "
-           "poiseuille_error: over the whole fluid grid (see `solution`)");
+           "poiseuille_error: over the whole fluid grid (see `solution`); recirculation_length "
+           "(fluid): the length of the reversed flow behind a body along +x from `point` (e.g. "
+           "the rear stagnation point on the axis) [m]: walking in steps of h/8, the distance to "
+           "where u_x turns from negative back to non-negative (0 when it does not, within "
+           "`extent`)");
   probe.add_float("reference_speed")
       .greater_than(0)
       .default_value(1.0)
@@ -287,7 +293,7 @@ config::Section build() {
   probe.add_float("radius").greater_than(0).default_value(0.1).unit("m").doc(
       "self_contact: rest separation below which triangle pairs are neighbours");
   probe.add_float_array("point").length(2, 3).optional().unit("m").doc(
-      "fluid probes: the sampled point");
+      "fluid probes: the sampled point (recirculation_length: where the walk along +x starts)");
   probe.add_choice("solution", {"uniform", "taylor-green", "abc"})
       .default_value("uniform")
       .doc("the probes over the whole fluid grid (no point; columns after the probe's name, "
@@ -315,6 +321,9 @@ config::Section build() {
            "space-discrete equations instead, the field at κ t with κ = (sin(h/2) / (h/2))² "
            "(F.27; the same spacing h on every axis), which leaves the time-integration error "
            "alone; the pressure stays compared with the exact solution");
+  probe.add_float("extent").at_least(0).default_value(0.0).unit("m").doc(
+      "recirculation_length: how far along +x from `point` the walk looks (0: to the x_max "
+      "face)");
   auto& summary = s.section("summary", "Metrics of probe histories written to summary.json");
   summary.add_float("t_start").default_value(0.0).unit("s").doc(
       "analyse probe histories from this time");

@@ -67,6 +67,11 @@ double history_function(const HistoryCall& call, const std::vector<double>& t,
       if (t[k] > call.numbers[0]) m = std::max(m, h[k]);
     return m;
   }
+  if (fn == "value_at") { // the last sample at t <= t0, scanning back from the end
+    for (std::size_t k = t.size(); k-- > 0;)
+      if (t[k] <= call.numbers[0]) return h[k];
+    return h.front();
+  }
   const int periods = call.numbers.size() > 1 ? static_cast<int>(call.numbers[1]) : 0;
   if (fn == "period_mean") {
     const auto s = analyse_signal(t, column(call.columns[1]), call.numbers[0], periods);

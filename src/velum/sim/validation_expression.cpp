@@ -42,7 +42,9 @@ constexpr HistoryFunction kHistoryFunctions[] = {{"final", 1, 0, 0},
                                                  {"sample_mean", 1, 1, 1},
                                                  {"morison_cd", 3, 2, 2},
                                                  {"morison_ci", 3, 2, 2},
-                                                 {"max_after", 1, 1, 1}};
+                                                 {"max_after", 1, 1, 1},
+
+                                                 {"value_at", 1, 1, 1}};
 
 // Recursive descent over the grammar of validation_expression.hpp.
 class Parser {
