@@ -190,6 +190,20 @@ void Simulation<Dim>::write_summary(const std::filesystem::path& out, double wal
 }
 
 template <int Dim>
+void Simulation<Dim>::record_probes(RunOutputs<Dim>& outputs) {
+  auto scope = timers_.scope("probes");
+  const auto row = sample();
+  for (std::size_t c = 0; c < row.size(); ++c) history_[c].push_back(row[c]);
+  outputs.write_probes(row);
+}
+
+template <int Dim>
+void Simulation<Dim>::write_structures(RunOutputs<Dim>& outputs) {
+  auto scope = timers_.scope("output");
+  outputs.write_structures(membranes_, bodies_, t_);
+}
+
+template <int Dim>
 void Simulation<Dim>::end_failed_run(const std::filesystem::path& out, Progress& progress,
                                      const Error& e) {
   progress.finish(step_, t_, "stopped");
@@ -260,10 +274,6 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
 
   RunOutputs<Dim> outputs(out, case_["output"].get<std::string>("encoding"), membranes_, bodies_,
                           fluid_ != nullptr, resumed, t_, probes_.columns(), history_);
-  auto write_outputs = [&] {
-    auto scope = timers_.scope("output");
-    outputs.write_structures(membranes_, bodies_, t_);
-  };
   // Fluid snapshots are large: they have their own interval (fluid.output_interval).
   double fluid_interval = case_["fluid"].get<double>("output_interval");
   if (fluid_interval <= 0.0) fluid_interval = output_interval;
@@ -272,12 +282,6 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
     auto scope = timers_.scope("output");
     outputs.write_fluid(*fluid_);
     while (next_fluid_ <= t_ + eps) next_fluid_ += fluid_interval;
-  };
-  auto record = [&] {
-    auto scope = timers_.scope("probes");
-    const auto row = sample();
-    for (std::size_t c = 0; c < row.size(); ++c) history_[c].push_back(row[c]);
-    outputs.write_probes(row);
   };
   RunResult result;
   auto checkpoint = [&] {
@@ -300,9 +304,9 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
   Progress progress(t_, end_time, r.get<long>("progress_every"));
   try {
     if (!resumed) {
-      write_outputs();
+      write_structures(outputs);
       write_fluid(true);
-      record();
+      record_probes(outputs);
       next_output_ = output_interval;
     }
     long checkpointed_at = -1;
@@ -315,9 +319,9 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
       }
       const bool last = t_ >= end_time - eps;
       const bool out_now = t_ >= next_output_ - eps || last;
-      if (step_ % probe_every == 0 || out_now) record();
+      if (step_ % probe_every == 0 || out_now) record_probes(outputs);
       if (out_now) {
-        write_outputs();
+        write_structures(outputs);
         while (next_output_ <= t_ + eps) next_output_ += output_interval;
       }
       write_fluid(last);
@@ -334,7 +338,7 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
         // and the summary. The probe history stays that of an uninterrupted run.
         result.interrupted = true;
         result.signal = interrupt_signal();
-        if (!out_now) write_outputs();
+        if (!out_now) write_structures(outputs);
         write_fluid(true);
       }
       if (t_ >= next_checkpoint - eps || stop) {

@@ -33,6 +33,8 @@
 namespace velum::sim {
 
 class Progress;
+template <int Dim>
+class RunOutputs;
 
 /// Options of one run beyond the case file.
 struct RunControl {
@@ -112,6 +114,10 @@ public:
 private:
   /// run() of a static case (run.mode = "static", static_run.cpp): the load steps.
   RunResult run_static(const std::filesystem::path& out, const RunControl& ctl);
+  /// Samples the probes into the history and a row of probes.csv.
+  void record_probes(RunOutputs<Dim>& outputs);
+  /// Writes the membranes' and bodies' VTU files at the current time.
+  void write_structures(RunOutputs<Dim>& outputs);
   /// One row of probes.csv at the current state.
   std::vector<double> sample() const;
   void write_summary(const std::filesystem::path& out, double wall, const std::string& status,

@@ -87,12 +87,8 @@ RunResult Simulation<Dim>::run_static(const std::filesystem::path& out, const Ru
   RunOutputs<Dim> outputs(out, case_["output"].get<std::string>("encoding"), membranes_, bodies_,
                           false, false, t_, probes_.columns(), history_);
   auto record = [&] {
-    auto scope = timers_.scope("probes");
-    const auto row = sample();
-    for (std::size_t c = 0; c < row.size(); ++c) history_[c].push_back(row[c]);
-    outputs.write_probes(row);
-    auto out_scope = timers_.scope("output");
-    outputs.write_structures(membranes_, bodies_, t_);
+    record_probes(outputs);
+    write_structures(outputs);
   };
   RunResult result;
   // The load factor λ = k/N stands in for time: t = λ in probes.csv and the outputs.

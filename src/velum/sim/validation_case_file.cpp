@@ -92,16 +92,40 @@ double case_number(const config::Node& root, std::string_view key, const std::st
   return n->as_float();
 }
 
+using NamedValues = std::map<std::string, double, std::less<>>;
+
+// The value named `n` earlier; `what` says where names come from when there is none.
+double named_value(const NamedValues& values, std::string_view n, const std::string& file,
+                   const std::string& what) {
+  const auto it = values.find(n);
+  VELUM_CHECK(it != values.end(), "{}: unknown name '{}' ({})", file, n, what);
+  return it->second;
+}
+
 // Whether a [[run]] or [[measure]] table belongs to the quick or full variant.
 bool in_variant(const config::Node& table, bool quick) {
   const std::string variant = table.get<std::string>("variant");
   return variant == "both" || (variant == "quick") == quick;
 }
 
+// The [[measure]] tables of `run` ("": of the whole series) in this variant, evaluated in `scope`.
+void add_measurements(const config::Node& spec, const std::string& run, bool quick,
+                      const ExpressionScope& scope, const std::string& note,
+                      std::vector<Measurement>& out) {
+  for (const auto& m : spec.array("measure")) {
+    if (m.get<std::string>("run") != run || !in_variant(m, quick)) continue;
+    Measurement x =
+        measured(m.get<std::string>("quantity"),
+                 evaluate(m.get<std::string>("value"), scope, m["value"].origin()), note);
+    if (const auto ref = m.get<std::string>("reference"); !ref.empty())
+      x.reference = evaluate(ref, scope, m["reference"].origin());
+    out.push_back(std::move(x));
+  }
+}
+
 template <int Dim>
 void measure_run(const fs::path& dir, const config::Node& c, const config::Node& spec,
-                 const std::string& run, bool quick,
-                 std::map<std::string, double, std::less<>>& values,
+                 const std::string& run, bool quick, NamedValues& values,
                  std::vector<Measurement>& out) {
   Simulation<Dim> sim(c, dir);
   const fs::path work =
@@ -112,12 +136,8 @@ void measure_run(const fs::path& dir, const config::Node& c, const config::Node&
   ExpressionScope scope;
   scope.name = [&](std::string_view n) {
     if (n.rfind("case.", 0) == 0) return case_number(c, n.substr(5), file);
-    const auto it = values.find(n);
-    VELUM_CHECK(it != values.end(),
-                "{}: unknown name '{}' (a value of run '{}' named earlier, or "
-                "case.KEY)",
-                file, n, run);
-    return it->second;
+    return named_value(values, n, file,
+                       fmt::format("a value of run '{}' named earlier, or case.KEY", run));
   };
   const auto& t = sim.history()[0];
   scope.history = [&](const HistoryCall& call) {
@@ -131,16 +151,9 @@ void measure_run(const fs::path& dir, const config::Node& c, const config::Node&
     if (const auto r = v.get<std::string>("run"); r.empty() || r == run)
       values[v.get<std::string>("name")] =
           evaluate(v.get<std::string>("expr"), scope, v["expr"].origin());
-  for (const auto& m : spec.array("measure")) {
-    if (m.get<std::string>("run") != run || !in_variant(m, quick)) continue;
-    Measurement x =
-        measured(m.get<std::string>("quantity"),
-                 evaluate(m.get<std::string>("value"), scope, m["value"].origin()),
-                 fmt::format("run '{}': t = {:.4g}, {} steps", run, sim.time(), sim.steps()));
-    if (const auto ref = m.get<std::string>("reference"); !ref.empty())
-      x.reference = evaluate(ref, scope, m["reference"].origin());
-    out.push_back(std::move(x));
-  }
+  add_measurements(spec, run, quick, scope,
+                   fmt::format("run '{}': t = {:.4g}, {} steps", run, sim.time(), sim.steps()),
+                   out);
 }
 
 } // namespace
@@ -165,7 +178,7 @@ std::vector<Measurement> measure_validation_case(const fs::path& dir, bool quick
         e.fail("run", fmt::format("no [[run]] is named '{}'", e.get<std::string>("run")));
   std::vector<Measurement> out;
   // Named values, kept from run to run: a later run may compare with an earlier one.
-  std::map<std::string, double, std::less<>> values;
+  NamedValues values;
   for (const auto& r : spec.array("run")) {
     if (!in_variant(r, quick)) continue;
     const fs::path file = dir / r.get<std::string>("case");
@@ -183,26 +196,15 @@ std::vector<Measurement> measure_validation_case(const fs::path& dir, bool quick
   const std::string file = (dir / "validate.toml").string();
   ExpressionScope scope;
   scope.name = [&](std::string_view n) {
-    const auto it = values.find(n);
-    VELUM_CHECK(it != values.end(),
-                "{}: unknown name '{}' (a measurement of the series takes the values its runs "
-                "named)",
-                file, n);
-    return it->second;
+    return named_value(values, n, file,
+                       "a measurement of the series takes the values its runs named");
   };
   scope.history = [&](const HistoryCall& call) -> double {
     throw Error(fmt::format("{}: {}(): a measurement of the series has no run whose probes it "
                             "could read (name its run, or a value of it)",
                             file, call.function));
   };
-  for (const auto& m : spec.array("measure")) {
-    if (!m.get<std::string>("run").empty() || !in_variant(m, quick)) continue;
-    out.push_back(measured(m.get<std::string>("quantity"),
-                           evaluate(m.get<std::string>("value"), scope, m["value"].origin()),
-                           "from the values of the series' runs"));
-    if (const auto ref = m.get<std::string>("reference"); !ref.empty())
-      out.back().reference = evaluate(ref, scope, m["reference"].origin());
-  }
+  add_measurements(spec, "", quick, scope, "from the values of the series' runs", out);
   return out;
 }
 
