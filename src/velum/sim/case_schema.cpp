@@ -109,6 +109,12 @@ config::Section membrane_schema() {
            "0 = per node, the smaller of m_i/(16 Δt²) and half the room the membrane's own "
            "stiffness leaves below the explicit limit C μ h^{Dim−2}/Δt (docs/method/ibm.md "
            "(I.30))");
+  m.add_bool("hold_volume")
+      .default_value(false)
+      .doc("coupling = \"massless\" or \"penalty\", a closed membrane: hold its enclosed "
+           "volume (2D: area) at its value at t = 0 by the smallest correction of the nodes' "
+           "velocities along the volume's gradient (docs/method/ibm.md (I.31)), against the "
+           "coupling's leak at first order in h; the mean velocity and the spin are unchanged");
   m.add_choice("integrator", {"forward-euler", "semi-implicit-euler", "velocity-verlet", "rk4"})
       .default_value("semi-implicit-euler")
       .doc("time integrator (semi-implicit-euler is thesis algorithm 1)");

@@ -159,8 +159,12 @@ void FsiCoupling<Dim>::move_massless(double dt) {
     // (I.26) U^{n+½} = I[(u^n + u^{n+1})/2](X^{n+½}); X^{n+1} = X^n + Δt U^{n+½}.
     massless_->velocity_at(w.x_half, m.velocities());
     auto& x = m.positions();
-    for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t i = 0; i < x.size(); ++i)
       m.velocities()[i] = 0.5 * (m.velocities()[i] + w.u_half[i]);
+    if (membranes_[b].hold_volume) // (I.31)
+      ibm::hold_volume<Dim>(m.topology(), w.x_start, membranes_[b].volume_target, dt,
+                            m.velocities(), w.hold);
+    for (std::size_t i = 0; i < x.size(); ++i) {
       x[i] = w.x_start[i] + dt * m.velocities()[i];
       // The fluid's work on the membrane: −F·ΔX, the load it exerts balancing the F it spread.
       w.work -= dot(w.force[i], x[i] - w.x_start[i]);

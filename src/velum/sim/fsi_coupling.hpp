@@ -12,6 +12,7 @@
 #include "velum/ibm/massless.hpp"
 #include "velum/ibm/penalty_mass.hpp"
 #include "velum/ibm/stress_load.hpp"
+#include "velum/ibm/volume_hold.hpp"
 #include "velum/sim/body_setup.hpp"
 #include "velum/sim/contact.hpp"
 #include "velum/sim/membrane_setup.hpp"
@@ -40,6 +41,7 @@ struct MarkerWork {
   /// and their springs' stiffness and dashpots (empty for the others)
   std::vector<Vec<Dim>> ghost_y, ghost_v;
   std::vector<double> ghost_k, ghost_c;
+  ibm::VolumeHoldWork<Dim> hold; ///< membrane.hold_volume: scratch of (I.31)
 };
 
 template <int Dim>

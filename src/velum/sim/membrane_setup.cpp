@@ -3,6 +3,7 @@
 #include "velum/core/memory.hpp"
 #include "velum/io/mesh_io.hpp"
 #include "velum/mesh/generators.hpp"
+#include "velum/structure/forces/area_volume.hpp"
 #include "velum/structure/term_schema.hpp"
 #include "velum/structure/terms.hpp"
 
@@ -197,6 +198,17 @@ build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
                                "coupling = \"direct\"",
                                coupling));
   }
+  s.hold_volume = t.get<bool>("hold_volume");
+  if (s.hold_volume) {
+    if (!s.with_fluid)
+      t.fail("hold_volume", "the volume hold corrects the velocity a membrane takes from the "
+                            "fluid: set coupling = \"massless\" or \"penalty\", or remove the "
+                            "key (a direct membrane holds its volume with volume/global)");
+    if (!mesh.topology->closed())
+      t.fail("hold_volume", fmt::format("membrane '{}' is open: only a closed membrane encloses "
+                                        "a volume to hold",
+                                        s.name));
+  }
   if (s.penalty) {
     s.penalty_stiffness = t.get<double>("penalty_stiffness");
   } else if (t["penalty_stiffness"].origin().find("(default)") == std::string::npos) {
@@ -287,6 +299,14 @@ build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
     }
   }
   s.reference = model.membrane().positions();
+  if (s.hold_volume) {
+    s.volume_target =
+        structure::enclosed_volume<Dim>(model.membrane().topology(), s.reference, nullptr);
+    if (!(s.volume_target > 0.0))
+      t.fail("hold_volume", fmt::format("membrane '{}' encloses a volume of {} <= 0 at t = 0: "
+                                        "orient its mesh with outward normals",
+                                        s.name, s.volume_target));
+  }
   s.solver = std::make_unique<structure::SolverInterface<Dim>>(
       std::move(model),
       typename structure::SolverInterface<Dim>::Settings{s.integrator, s.substeps});

@@ -36,6 +36,10 @@ struct MembraneSetup {
   /// penalty: membrane.penalty_stiffness, the ghost springs' K [N/m (3D), N/m² (2D)]; 0: chosen
   /// per node at set-up (I.30)
   double penalty_stiffness = 0.0;
+  /// with_fluid: membrane.hold_volume, the enclosed volume (2D: area) held at `volume_target`,
+  /// its value at t = 0, by the correction (I.31) of the nodes' velocities
+  bool hold_volume = false;
+  double volume_target = 0.0;
   /// with_fluid: the largest stiffness eigenvalue per node, K_max [N/m (3D), N/m² (2D)], for the
   /// time-step estimate (I.27)
   double stiffness_max = 0.0;

@@ -264,10 +264,17 @@ TEST(Faults, TheCouplingsKeysAreRefusedWhereTheyDoNotApply) {
               HasSubstr("membrane[0].penalty_stiffness"));
   // Gravity needs a mass: refused on a massless membrane (the flag's second term).
   std::string massless = unpinned;
-  massless.erase(massless.find("mass = {"), massless.find("\n", massless.find("mass = {")) + 1 -
-                                                massless.find("mass = {"));
+  massless.erase(massless.find("mass = {"),
+                 massless.find("\n", massless.find("mass = {")) + 1 - massless.find("mass = {"));
   EXPECT_THAT(check_error(massless, {"membrane[0].coupling=\"massless\""}),
               HasSubstr("membrane[0].force[1].style"));
+  // The volume hold (ibm.md (I.31)) needs a closed membrane moved with the fluid.
+  EXPECT_THAT(check_error(kFlag, {"membrane[0].hold_volume=true"}),
+              HasSubstr("membrane[0].hold_volume"));
+  const std::string open =
+      check_error(massless, {"membrane[0].coupling=\"massless\"", "membrane[0].hold_volume=true"});
+  EXPECT_THAT(open, HasSubstr("membrane[0].hold_volume"));
+  EXPECT_THAT(open, HasSubstr("is open"));
 }
 
 TEST(Faults, MassAndStiffnessErrorsNameTheMembraneOnce) {

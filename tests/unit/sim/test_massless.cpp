@@ -37,7 +37,7 @@ struct Relaxed {
 };
 
 // The stretched ring in a periodic box of n² cells (nodes h/2 apart), to `end_time` by `dt`.
-std::string ring_case(int n, double end_time, double dt) {
+std::string ring_case(int n, double end_time, double dt, bool hold = false) {
   const int nodes = static_cast<int>(std::lround(2.0 * std::numbers::pi * kR0 * 2.0 * n));
   return fmt::format(R"(dimension = 2
 [run]
@@ -54,6 +54,7 @@ grid = {{ cells = [{}, {}], length = [1.0, 1.0] }}
 [[membrane]]
 name = "ring"
 coupling = "massless"
+hold_volume = {}
 mesh = {{ kind = "circle", n_nodes = {}, centre = [0.5, 0.5], radius = {} }}
 initial = {{ stretch = [{}, {}] }}   # the ellipse x = a cos θ, y = b sin θ; rest: the circle
   [[membrane.force]]
@@ -65,18 +66,20 @@ name = "work"
 membrane = "ring"
 quantity = "hydro_work"
 )",
-                     end_time, dt, kMu, n, n, nodes, kR0, kA / kR0, kB / kR0, kEh);
+                     end_time, dt, kMu, n, n, hold, nodes, kR0, kA / kR0, kB / kR0, kEh);
 }
 
-Relaxed relax(int n, double end_time, double dt) {
+Relaxed relax(int n, double end_time, double dt, bool hold = false) {
   const int nodes = static_cast<int>(std::lround(2.0 * std::numbers::pi * kR0 * 2.0 * n));
-  const auto c = config::load_string(sim::case_schema(), ring_case(n, end_time, dt), "ring.toml");
+  const auto c =
+      config::load_string(sim::case_schema(), ring_case(n, end_time, dt, hold), "ring.toml");
   sim::Simulation<2> sim(c, ".");
   auto& m = sim.membranes()[0].model().membrane();
   const auto& model = sim.membranes()[0].model();
   const double E0 = model.potential_energy(m.positions());
   const double A0 = mesh::equivalent_ellipsoid<2>(m.topology(), m.positions()).volume;
-  const auto out = std::filesystem::temp_directory_path() / fmt::format("velum_massless_{}", n);
+  const auto out =
+      std::filesystem::temp_directory_path() / fmt::format("velum_massless_{}_{}", n, hold);
   std::filesystem::remove_all(out);
   sim.run(out);
   Relaxed r;
@@ -187,7 +190,7 @@ struct Relaxed3D {
   double volume_drift = 0.0, radius_ratio = 0.0, deformation = 0.0, balance = 0.0;
 };
 
-Relaxed3D relax3d(int n, int level, double dt) {
+Relaxed3D relax3d(int n, int level, double dt, bool hold = false) {
   const double s = 1.0 / std::sqrt(1.3);
   const std::string text = fmt::format(R"(dimension = 3
 [run]
@@ -205,6 +208,7 @@ grid = {{ cells = [{}, {}, {}], length = [1.0, 1.0, 1.0] }}
 [[membrane]]
 name = "capsule"
 coupling = "massless"
+hold_volume = {}
 mesh = {{ kind = "icosphere", level = {}, centre = [0.5, 0.5, 0.5], radius = 0.15 }}
 initial = {{ stretch = [1.3, {}, {}] }}
   [[membrane.force]]
@@ -216,14 +220,15 @@ name = "work"
 membrane = "capsule"
 quantity = "hydro_work"
 )",
-                                       dt, n, n, n, level, s, s);
+                                       dt, n, n, n, hold, level, s, s);
   const auto c = config::load_string(sim::case_schema(), text, "capsule.toml");
   sim::Simulation<3> sim(c, ".");
   auto& m = sim.membranes()[0].model().membrane();
   const auto& model = sim.membranes()[0].model();
   const double E0 = model.potential_energy(m.positions());
   const double V0 = mesh::equivalent_ellipsoid<3>(m.topology(), m.positions()).volume;
-  const auto out = std::filesystem::temp_directory_path() / fmt::format("velum_massless3d_{}", n);
+  const auto out =
+      std::filesystem::temp_directory_path() / fmt::format("velum_massless3d_{}_{}", n, hold);
   std::filesystem::remove_all(out);
   sim.run(out);
   const auto e = mesh::equivalent_ellipsoid<3>(m.topology(), m.positions());
@@ -249,6 +254,28 @@ TEST(Massless, AStretchedCapsuleRelaxesToTheSphereOfItsVolume3D) {
   EXPECT_NEAR(fine.radius_ratio, 1.0, 0.01);
   EXPECT_LT(fine.balance, 0.01);
   EXPECT_LT(fine.volume_drift, coarse.volume_drift);
+}
+
+// The volume hold (ibm.md (I.31)) stops the leak: the ring keeps its area and the capsule its
+// volume to round-off, and both still relax to the circle and sphere of that measure with the
+// work the fluid does equal to the elastic energy released.
+TEST(Massless, TheVolumeHoldKeepsTheEnclosedAreaAndVolumeWhileTheMembraneRelaxes) {
+  const Relaxed ring = relax(32, 3.0, 0.002, true);
+  std::cout << "ring, held: area drift " << ring.area_drift << ", radius / √(ab) "
+            << ring.radius / std::sqrt(kA * kB) << ", D " << ring.deformation << ", work balance "
+            << ring.balance << "\n";
+  EXPECT_LT(ring.area_drift, 1e-12); // 1.86e-4 without the hold
+  EXPECT_LT(ring.deformation, 0.01 * (kA - kB) / (kA + kB));
+  EXPECT_NEAR(ring.radius / std::sqrt(kA * kB), 1.0, 0.005);
+  EXPECT_LT(ring.balance, 0.01);
+  const Relaxed3D capsule = relax3d(24, 3, 0.005, true);
+  std::cout << "capsule, held: volume drift " << capsule.volume_drift << ", a_max / sphere radius "
+            << capsule.radius_ratio << ", D " << capsule.deformation << ", work balance "
+            << capsule.balance << "\n";
+  EXPECT_LT(capsule.volume_drift, 1e-12); // 1.31e-3 without the hold
+  EXPECT_LT(capsule.deformation, 0.01 * 0.19);
+  EXPECT_NEAR(capsule.radius_ratio, 1.0, 0.01);
+  EXPECT_LT(capsule.balance, 0.01);
 }
 
 // Contact (docs/method.md (C.7)) between membranes moved with the fluid: computed at X^n and
