@@ -1,7 +1,9 @@
-# The MPI tests (VELUM_MPI only): one executable run under mpirun on 1, 2, 3 and 4 ranks, more
+# The MPI tests (VELUM_MPI only): each executable run under mpirun on 1, 2, 3 and 4 ranks, more
 # ranks than cores allowed (Open MPI's --oversubscribe; --allow-run-as-root for CI containers).
-add_executable(test_mpi test_slab_poisson.cpp)
+add_executable(test_mpi test_slab_poisson.cpp mpi_main.cpp)
 target_link_libraries(test_mpi PRIVATE velum_mpi velum_warnings GTest::gtest)
+add_executable(test_mpi_projection test_slab_projection.cpp mpi_main.cpp)
+target_link_libraries(test_mpi_projection PRIVATE velum_mpi velum_warnings GTest::gtest)
 set(_velum_mpiexec_flags "")
 execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE _mpiexec_version
                 ERROR_QUIET)
@@ -12,12 +14,17 @@ if(_mpiexec_version MATCHES "Open MPI|OpenRTE")
     list(APPEND _velum_mpiexec_flags --allow-run-as-root)
   endif()
 endif()
-foreach(np 1 2 3 4)
-  add_test(NAME mpi_slab_np${np}
-           COMMAND ${MPIEXEC_EXECUTABLE} ${_velum_mpiexec_flags} ${MPIEXEC_NUMPROC_FLAG} ${np}
-                   ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_mpi> ${MPIEXEC_POSTFLAGS})
-  # One OpenMP thread per rank; passive waiting, as the ranks share the cores.
-  set_tests_properties(mpi_slab_np${np} PROPERTIES
-                       ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_mpi_yield_when_idle=1"
-                       PROCESSORS ${np} TIMEOUT 120)
+foreach(test slab:test_mpi projection:test_mpi_projection)
+  string(REPLACE ":" ";" _parts ${test})
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _exe)
+  foreach(np 1 2 3 4)
+    add_test(NAME mpi_${_name}_np${np}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${_velum_mpiexec_flags} ${MPIEXEC_NUMPROC_FLAG} ${np}
+                     ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${_exe}> ${MPIEXEC_POSTFLAGS})
+    # One OpenMP thread per rank; passive waiting, as the ranks share the cores.
+    set_tests_properties(mpi_${_name}_np${np} PROPERTIES
+                         ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_mpi_yield_when_idle=1"
+                         PROCESSORS ${np} TIMEOUT 120)
+  endforeach()
 endforeach()

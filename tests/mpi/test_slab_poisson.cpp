@@ -6,6 +6,8 @@
 #include "velum/core/error.hpp"
 #include "velum/fluid/distributed/slab_poisson.hpp"
 
+#include "mpi_test_util.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,23 +20,10 @@ using namespace velum;
 using namespace velum::fluid;
 using velum::fluid::distributed::MpiSession;
 using velum::fluid::distributed::SlabSpectralSolver;
+using velum::fluid::mpi_test::global_max;
+using velum::fluid::mpi_test::options;
 
 namespace {
-
-FftOptions options(bool fft_thomas) {
-  FftOptions opt;
-  opt.rigor = FftRigor::estimate;
-  opt.wisdom_file = "none";
-  opt.threads = 1;
-  opt.fft_thomas = fft_thomas;
-  return opt;
-}
-
-double global_max(double v) {
-  double g = 0.0;
-  MPI_Allreduce(&v, &g, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  return g;
-}
 
 /// max |x_distributed - x_serial| / max |x_serial| over the whole grid.
 template <int Dim>
@@ -197,14 +186,4 @@ TEST(SlabSpectralSolver, BytesSentPerSolveOnEvenSlabs) {
   for (int r = 0; r < p; ++r) diagonal += std::max(0, std::min(blk, 7 - r * blk));
   diagonal *= 12.0 / p * 6.0;
   EXPECT_EQ(all, 16.0 * 2 * (12.0 * 7 * 6 - diagonal));
-}
-
-int main(int argc, char** argv) {
-  MpiSession mpi(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  if (MpiSession::rank() != 0) {
-    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-  }
-  return RUN_ALL_TESTS();
 }

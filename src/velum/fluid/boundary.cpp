@@ -65,31 +65,66 @@ BoundaryData<Dim>::BoundaryData(const GridSpec<Dim>& grid, const Layout<Dim>& la
 
 template <int Dim>
 void BoundaryData<Dim>::fill_velocity_ghosts(std::array<Field<Dim>, Dim>& f) const {
+  std::array<double*, Dim> p{};
+  for (int c = 0; c < Dim; ++c) p[c] = f[static_cast<std::size_t>(c)].data();
+  fill_velocity_ghosts(p, layout_, 0);
+}
+
+template <int Dim>
+void BoundaryData<Dim>::fill_scalar_ghosts(Field<Dim>& f) const {
+  fill_scalar_ghosts(f.data(), layout_, 0);
+}
+
+template <int Dim>
+Box<Dim> BoundaryData<Dim>::slab_part(Box<Dim> b, const Layout<Dim>& L, int first) const {
+  // b in the grid's indices -> L's, and only the planes of the last axis the slab fills: its
+  // own, and those beyond a wall end of the grid it holds (all of them on the whole grid).
+  constexpr int D = Dim - 1;
+  const int m = L.n[D];
+  b.lo[D] -= first;
+  b.hi[D] -= first;
+  const Box<Dim> store = L.storage_box();
+  if (m == 0) return Box<Dim>{};
+  if (first > 0) b.lo[D] = std::max(b.lo[D], 0);
+  if (first + m < grid_->cells[D]) b.hi[D] = std::min(b.hi[D], m);
+  return intersect(b, store);
+}
+
+template <int Dim>
+void BoundaryData<Dim>::fill_velocity_ghosts(const std::array<double*, Dim>& f,
+                                             const Layout<Dim>& L, int first) const {
   // method §4: (1) normal components on non-periodic faces take their boundary data,
   // (2) tangential ghosts mirror about the face (Dirichlet: 2g - u_0, slip: u_0) (F.14)-(F.15),
   // (3) periodic axes copy last, over the whole stored plane, so edges and corners are right.
+  // On a slab the box of each step is cut to the slab's planes (slab_part), and the periodic
+  // copy along the last axis is left to the halo exchange.
+  constexpr int D = Dim - 1;
+  auto grid_index = [&](Index I) {
+    I[D] += first;
+    return I;
+  };
   for (int c = 0; c < Dim; ++c) {
     if (grid_->periodic(c)) continue;
-    double* uc = f[static_cast<std::size_t>(c)].data();
-    const std::ptrdiff_t s = layout_.stride[c];
+    double* uc = f[static_cast<std::size_t>(c)];
+    const std::ptrdiff_t s = L.stride[c];
     const int n = grid_->cells[c];
     for (int side = 0; side < 2; ++side) {
       const int face = face_index(c, side);
       Box<Dim> b = mac::points(*grid_, c);
       b.lo[c] = side == 0 ? 0 : n;
       b.hi[c] = b.lo[c] + 1;
-      for_box(layout_, b, [&](std::ptrdiff_t idx, const Index& I) {
-        uc[idx] = value(face, c, I);
+      for_box(L, slab_part(b, L, first), [&](std::ptrdiff_t idx, const Index& I) {
+        uc[idx] = value(face, c, grid_index(I));
         const std::ptrdiff_t out = side == 0 ? -s : s; // outward neighbour (ghost)
         uc[idx + out] = 2.0 * uc[idx] - uc[idx - out];
       });
     }
   }
   for (int c = 0; c < Dim; ++c) {
-    double* uc = f[static_cast<std::size_t>(c)].data();
+    double* uc = f[static_cast<std::size_t>(c)];
     for (int d = 0; d < Dim; ++d) {
       if (d == c || grid_->periodic(d)) continue;
-      const std::ptrdiff_t s = layout_.stride[d];
+      const std::ptrdiff_t s = L.stride[d];
       const int n = grid_->cells[d];
       for (int side = 0; side < 2; ++side) {
         const int face = face_index(d, side);
@@ -98,32 +133,43 @@ void BoundaryData<Dim>::fill_velocity_ghosts(std::array<Field<Dim>, Dim>& f) con
         b.lo[d] = side == 0 ? -1 : n; // the ghost layer
         b.hi[d] = b.lo[d] + 1;
         const std::ptrdiff_t in = side == 0 ? s : -s; // towards the first interior value
-        for_box(layout_, b, [&](std::ptrdiff_t idx, const Index& I) {
-          uc[idx] = dir ? 2.0 * value(face, c, I) - uc[idx + in] : uc[idx + in];
+        for_box(L, slab_part(b, L, first), [&](std::ptrdiff_t idx, const Index& I) {
+          uc[idx] = dir ? 2.0 * value(face, c, grid_index(I)) - uc[idx + in] : uc[idx + in];
           if (side == 1) uc[idx + s] = uc[idx]; // the spare layer n+1: never read by stencils
         });
       }
     }
   }
+  const bool whole = first == 0 && L.n[D] == grid_->cells[D];
   for (int c = 0; c < Dim; ++c) {
-    double* uc = f[static_cast<std::size_t>(c)].data();
+    double* uc = f[static_cast<std::size_t>(c)];
     for (int d = 0; d < Dim; ++d) {
-      if (!grid_->periodic(d)) continue;
+      if (!grid_->periodic(d) || (d == D && !whole)) continue;
       const int n = grid_->cells[d];
-      for (int gi : {-1, n, n + 1}) copy_layer(layout_, uc, d, gi, ((gi % n) + n) % n);
+      for (int gi : {-1, n, n + 1}) copy_layer(L, uc, d, gi, ((gi % n) + n) % n);
     }
   }
 }
 
 template <int Dim>
-void BoundaryData<Dim>::fill_scalar_ghosts(Field<Dim>& f) const {
+void BoundaryData<Dim>::fill_scalar_ghosts(double* a, const Layout<Dim>& L, int first) const {
   // Cell-centred scalars (p, phi): zero normal gradient on non-periodic faces (F.13), wrap on
-  // periodic axes.
-  double* a = f.data();
+  // periodic axes. On a slab, along the last axis: the wall layers of the grid's ends it holds,
+  // no wrap (the halo exchange's).
+  constexpr int D = Dim - 1;
+  const int m = L.n[D];
+  const bool whole = first == 0 && m == grid_->cells[D];
   for (int d = 0; d < Dim; ++d) {
     const int n = grid_->cells[d];
-    for (int gi : {-1, n, n + 1})
-      copy_layer(layout_, a, d, gi, grid_->periodic(d) ? ((gi % n) + n) % n : (gi < 0 ? 0 : n - 1));
+    const bool periodic = grid_->periodic(d);
+    for (int gi : {-1, n, n + 1}) {
+      const int src = periodic ? ((gi % n) + n) % n : (gi < 0 ? 0 : n - 1);
+      if (d == D && !whole &&
+          (periodic || m == 0 || (gi < 0 && first > 0) || (gi >= n && first + m < n)))
+        continue;
+      const int shift = d == D ? first : 0;
+      copy_layer(L, a, d, gi - shift, src - shift);
+    }
   }
 }
 

@@ -46,6 +46,15 @@ public:
   void fill_velocity_ghosts(std::array<Field<Dim>, Dim>& f) const;
   /// Ghost cells of a cell-centred scalar (p, phi): zero normal gradient (F.13) or wrap.
   void fill_scalar_ghosts(Field<Dim>& f) const;
+  /// The same for fields of layout L that hold the planes [first, first + L.n[Dim-1]) of the
+  /// grid's last axis (a slab of fluid/distributed/; indices of the other axes as the grid's):
+  /// the boundary faces and ghosts the slab holds, the periodic copies along the other axes; the
+  /// ghost planes of the last axis beyond the slab's neighbours are left to a halo exchange. On
+  /// the whole grid (first 0, all planes) it is the fill above. The object's own layout must
+  /// have L's ghost layers or more (the planes are indexed by the grid's points).
+  void fill_velocity_ghosts(const std::array<double*, Dim>& f, const Layout<Dim>& L,
+                            int first) const;
+  void fill_scalar_ghosts(double* f, const Layout<Dim>& L, int first) const;
   /// Keeps the current data as the t^n data of the factorised solve's delta form (F.29b).
   void keep_old() { old_ = values_; } // same sizes every step: copies, no allocation
 
@@ -77,6 +86,9 @@ public:
 
 private:
   void correct_outflow_flux();
+  /// Box b of the grid's indices in L's (the slab from plane first), cut to the planes of the
+  /// last axis the slab fills: its own and those beyond a wall end it holds.
+  Box<Dim> slab_part(Box<Dim> b, const Layout<Dim>& L, int first) const;
 
   const GridSpec<Dim>* grid_ = nullptr;
   Layout<Dim> layout_;

@@ -239,18 +239,10 @@ void NavierStokes<Dim>::poisson_from_divergence(double scale) {
   double* buf = ps.buffer();
   std::array<const double*, Dim> up{};
   for (int d = 0; d < Dim; ++d) up[d] = u_[static_cast<std::size_t>(d)].data();
-  const auto st = layout_.stride;
   Vec<Dim> w;
   for (int d = 0; d < Dim; ++d) w[d] = scale * inv_h_[d];
-  for_box_rows(layout_, points(-1), [&](std::ptrdiff_t idx0, const Index& I, int len) {
-    double* __restrict b = buf + cell_buffer_index(I);
-    for (int q = 0; q < len; ++q) {
-      const std::ptrdiff_t idx = idx0 + q;
-      double div = 0.0;
-      for (int d = 0; d < Dim; ++d) div += (up[d][idx + st[d]] - up[d][idx]) * w[d];
-      b[q] = div;
-    }
-  });
+  detail::divergence_rows<Dim>(layout_, points(-1), up, w,
+                               [&](const Index& I) { return buf + cell_buffer_index(I); });
   ps.solve(0.0, 1.0);
 }
 
@@ -498,38 +490,18 @@ void NavierStokes<Dim>::project() {
   // own p and u values, so rows run in parallel.
   poisson_from_divergence(1.0 / dt_);
   const double* buf = poisson_->buffer();
-  double* pp = p_.data();
   const double cnu = 0.5 * params_.nu * dt_;
-  const int n0 = grid_.cells[0];
-  const bool px = grid_.periodic(0);
   Vec<Dim> k;
   for (int c = 0; c < Dim; ++c) k[c] = dt_ * inv_h_[c];
   std::array<double*, Dim> up{};
   for (int c = 0; c < Dim; ++c) up[c] = u_[static_cast<std::size_t>(c)].data();
-  const Vec<Dim> ih2 = inv_h2_;
-  for_box_rows(layout_, points(-1), [&](std::ptrdiff_t idx0, const Index& I, int len) {
-    const double* row = buf + cell_buffer_index(I);
-    std::array<const double*, Dim> lo{}, hi{}; // neighbouring rows along d >= 1
-    std::array<bool, Dim> correct{};           // u_d has unknowns on this row
-    for (int d = 1; d < Dim; ++d) {
-      const int n = grid_.cells[d];
-      Index J = I;
-      if (grid_.periodic(d)) {
-        correct[d] = true;
-        J[d] = (I[d] + n - 1) % n;
-        lo[d] = buf + cell_buffer_index(J);
-        J[d] = (I[d] + 1) % n;
-        hi[d] = buf + cell_buffer_index(J);
-      } else {
-        correct[d] = I[d] >= 1;
-        J[d] = std::max(I[d] - 1, 0);
-        lo[d] = buf + cell_buffer_index(J);
-        J[d] = std::min(I[d] + 1, n - 1);
-        hi[d] = buf + cell_buffer_index(J);
-      }
-    }
-    detail::project_row<Dim>(row, lo, hi, correct, pp, up, idx0, len, n0, px, ih2, k, cnu);
-  });
+  // The buffer holds no ghosts: a neighbour across a periodic axis is the row at the other end.
+  auto phi_row = [&](Index J) {
+    for (int d = 1; d < Dim; ++d) J[d] = (J[d] + grid_.cells[d]) % grid_.cells[d];
+    return buf + cell_buffer_index(J);
+  };
+  detail::project_cells<Dim>(grid_, layout_, points(-1), 0, phi_row, p_.data(), up, inv_h2_, k,
+                             cnu);
   boundary_.fill_velocity_ghosts(u_);
   boundary_.fill_scalar_ghosts(p_);
 }

@@ -7,6 +7,7 @@
 /// inlines a function called once only when no other unit can call it.
 #include "velum/core/vec.hpp"
 #include "velum/fluid/field.hpp"
+#include "velum/fluid/grid.hpp"
 #include "velum/fluid/helmholtz_solver.hpp"
 
 #include <array>
@@ -129,6 +130,63 @@ void project_row(const double* phi_row, const std::array<const double*, Dim>& lo
     const double* __restrict l = lo[d];
     for (int q = 0; q < len; ++q) ud[q] -= k[d] * (row[q] - l[q]);
   }
+}
+
+/// (F.10)'s right-hand side on the cells of box `cells`: scale D u (F.4a) with w_d = scale / h_d,
+/// written to row(I)[q] for the cells I + q e_x of each x-row (row(I): where cell I goes in the
+/// Poisson solver's buffer, rows contiguous along x). A box of the planes of one slab serves the
+/// distributed projection the same way as the whole grid serves NavierStokes.
+template <int Dim, class RowOf>
+void divergence_rows(const Layout<Dim>& L, const Box<Dim>& cells,
+                     const std::array<const double*, Dim>& up, const Vec<Dim>& w, RowOf&& row) {
+  const auto st = L.stride;
+  for_box_rows(L, cells, [&](std::ptrdiff_t idx0, const std::array<int, Dim>& I, int len) {
+    double* __restrict b = row(I);
+    for (int q = 0; q < len; ++q) {
+      const std::ptrdiff_t idx = idx0 + q;
+      double div = 0.0;
+      for (int d = 0; d < Dim; ++d) div += (up[d][idx + st[d]] - up[d][idx]) * w[d];
+      b[q] = div;
+    }
+  });
+}
+
+/// The fused projection pass (F.11)-(F.12) of project_row over the cell rows of box `cells`
+/// (indices of the layout L, which holds the planes k = I_last + first_plane of grid g's last
+/// axis: 0 for the whole grid). phi_row(J) gives phi's x-row at cell J, where J_d (d >= 1) may be
+/// one past the box along a periodic axis (-1 or the box's end; the caller wraps it or reads a
+/// ghost plane). Along a wall phi is mirrored, phi_{-1} = phi_0 (F.13), and u_d is corrected
+/// only on its unknowns, the faces I_d >= 1.
+template <int Dim, class PhiRow>
+void project_cells(const GridSpec<Dim>& g, const Layout<Dim>& L, const Box<Dim>& cells,
+                   int first_plane, PhiRow&& phi_row, double* pp,
+                   const std::array<double*, Dim>& up, const Vec<Dim>& ih2, const Vec<Dim>& k,
+                   double cnu) {
+  const int n0 = g.cells[0];
+  const bool px = g.periodic(0);
+  for_box_rows(L, cells, [&](std::ptrdiff_t idx0, const std::array<int, Dim>& I, int len) {
+    std::array<const double*, Dim> lo{}, hi{}; // neighbouring rows along d >= 1
+    std::array<bool, Dim> correct{};           // u_d has unknowns on this row
+    for (int d = 1; d < Dim; ++d) {
+      const int n = g.cells[d];
+      const int gi = I[d] + (d == Dim - 1 ? first_plane : 0); // the plane's index in the grid
+      std::array<int, Dim> J = I;
+      if (g.periodic(d)) {
+        correct[d] = true;
+        J[d] = I[d] - 1;
+        lo[d] = phi_row(J);
+        J[d] = I[d] + 1;
+        hi[d] = phi_row(J);
+      } else {
+        correct[d] = gi >= 1;
+        J[d] = gi >= 1 ? I[d] - 1 : I[d];
+        lo[d] = phi_row(J);
+        J[d] = gi + 1 <= n - 1 ? I[d] + 1 : I[d];
+        hi[d] = phi_row(J);
+      }
+    }
+    project_row<Dim>(phi_row(I), lo, hi, correct, pp, up, idx0, len, n0, px, ih2, k, cnu);
+  });
 }
 
 } // namespace
