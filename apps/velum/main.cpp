@@ -47,15 +47,15 @@ int main(int argc, char** argv) {
 
   velum::sim::MeshOptions mesh;
   auto* mesh_cmd = app.add_subcommand("mesh", "Write a generated mesh (VTU or legacy VTK)");
-  mesh_cmd->add_option("kind", mesh.kind, "line | circle | rectangle | icosphere")
+  mesh_cmd->add_option("kind", mesh.kind, "line | circle | rectangle | icosphere | biconcave")
       ->required()
-      ->check(CLI::IsMember({"line", "circle", "rectangle", "icosphere"}));
+      ->check(CLI::IsMember({"line", "circle", "rectangle", "icosphere", "biconcave"}));
   mesh_cmd->add_option("-n", mesh.n, "Nodes (line, circle) or cells along u (rectangle)");
   mesh_cmd->add_option("-m", mesh.m, "Cells along v (rectangle)");
-  mesh_cmd->add_option("--level", mesh.level, "Subdivision level (icosphere)");
+  mesh_cmd->add_option("--level", mesh.level, "Subdivision level (icosphere, biconcave)");
   mesh_cmd->add_option("--length", mesh.length, "Length of the line / edge u of the rectangle");
   mesh_cmd->add_option("--width", mesh.width, "Edge v of the rectangle");
-  mesh_cmd->add_option("--radius", mesh.radius, "Radius (circle, icosphere)");
+  mesh_cmd->add_option("--radius", mesh.radius, "Radius (circle, icosphere), R0 (biconcave)");
   mesh_cmd->add_option("--angle", mesh.angle_deg,
                        "Orientation about z in degrees (line, rectangle)");
   mesh_cmd->add_option("--split", mesh.split, "Triangles per rectangle cell: two | four")

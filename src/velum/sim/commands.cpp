@@ -343,20 +343,21 @@ std::string config_doc() {
 
 int write_mesh(const MeshOptions& o) {
   // Refused before anything is allocated: the nodes the generator would make.
-  const bool surface = o.kind == "rectangle" || o.kind == "icosphere";
+  const bool sphere = o.kind == "icosphere" || o.kind == "biconcave";
+  const bool surface = o.kind == "rectangle" || sphere;
   const double nodes =
       o.kind == "rectangle"
           ? static_cast<double>(mesh::rectangle_nodes(o.n, o.m, mesh::parse_split(o.split)))
-      : o.kind == "icosphere" ? 10.0 * std::pow(4.0, std::min(o.level, 9)) + 2.0
-                              : static_cast<double>(o.n);
+      : sphere ? 10.0 * std::pow(4.0, std::min(o.level, 9)) + 2.0
+               : static_cast<double>(o.n);
   const double per_node = mesh::mesh_bytes_per_node(surface ? 3 : 2);
   if (const std::string s = memory_shortfall(
           nodes * per_node, fmt::format("{:.4g} nodes × {:g} bytes per node", nodes, per_node));
       !s.empty())
     throw Error(fmt::format("velum mesh {} {}: the mesh {}; use fewer nodes", o.kind,
-                            o.kind == "rectangle"   ? fmt::format("-n {} -m {}", o.n, o.m)
-                            : o.kind == "icosphere" ? fmt::format("--level {}", o.level)
-                                                    : fmt::format("-n {}", o.n),
+                            o.kind == "rectangle" ? fmt::format("-n {} -m {}", o.n, o.m)
+                            : sphere              ? fmt::format("--level {}", o.level)
+                                                  : fmt::format("-n {}", o.n),
                             s));
   const double a = o.angle_deg * M_PI / 180.0;
   const double ca = std::cos(a), sa = std::sin(a);
@@ -370,9 +371,12 @@ int write_mesh(const MeshOptions& o) {
                                {{-o.width * sa, o.width * ca, 0.0}}, mesh::parse_split(o.split)));
   } else if (o.kind == "icosphere") {
     io::write_mesh<3>(o.out, mesh::icosphere(o.level, {{0.0, 0.0, 0.0}}, o.radius));
+  } else if (o.kind == "biconcave") {
+    // Evans & Fung's red cell (docs/method/mesh.md (M.7)); its cap patches belong to a case.
+    io::write_mesh<3>(o.out, mesh::biconcave(o.level, {{0.0, 0.0, 0.0}}, o.radius, 0.02));
   } else {
-    throw Error(
-        fmt::format("unknown mesh kind '{}'; known: line, circle, rectangle, icosphere", o.kind));
+    throw Error(fmt::format(
+        "unknown mesh kind '{}'; known: line, circle, rectangle, icosphere, biconcave", o.kind));
   }
   fmt::print("wrote {}\n", o.out.string());
   return 0;

@@ -42,13 +42,13 @@ int check_case(const std::filesystem::path& case_file, const std::vector<std::st
 std::string config_doc();
 
 struct MeshOptions {
-  std::string kind;          ///< line | circle | rectangle | icosphere
+  std::string kind;          ///< line | circle | rectangle | icosphere | biconcave
   int n = 16;                ///< nodes (line, circle), cells along u (rectangle)
   int m = 8;                 ///< cells along v (rectangle)
-  int level = 2;             ///< icosphere subdivision level
+  int level = 2;             ///< icosphere / biconcave subdivision level
   double length = 1.0;       ///< line length / rectangle edge u length
   double width = 1.0;        ///< rectangle edge v length
-  double radius = 1.0;       ///< circle / icosphere radius
+  double radius = 1.0;       ///< circle / icosphere radius, biconcave R0
   double angle_deg = 0.0;    ///< orientation of the line / rectangle (about z)
   std::string split = "two"; ///< rectangle: two | four triangles per cell
   std::filesystem::path out; ///< .vtu or .vtk

@@ -187,6 +187,20 @@ TEST(Cases, MeshCommandWritesReadableMeshes) {
   const auto line = io::read_mesh<2>(o.out);
   EXPECT_EQ(line.n_nodes(), 9);
   EXPECT_NEAR(line.points.back()[1], std::sin(M_PI / 6.0), 1e-12); // rotated by 30°
+  o.kind = "biconcave"; // Evans & Fung's red cell, 642 nodes, diameter 2 R0 along x and y
+  o.level = 3;
+  o.radius = 3.91;
+  o.out = dir / "rbc.vtu";
+  ASSERT_EQ(sim::write_mesh(o), 0);
+  const auto rbc = io::read_mesh<3>(o.out);
+  EXPECT_EQ(rbc.n_nodes(), 642);
+  double x_max = 0.0, z_max = 0.0;
+  for (const auto& p : rbc.points) {
+    x_max = std::max(x_max, p[0]);
+    z_max = std::max(z_max, p[2]);
+  }
+  EXPECT_NEAR(x_max, 3.91, 1e-12);
+  EXPECT_LT(z_max, 0.5 * 3.91); // a disc, not a sphere
 }
 
 // ----------------------------------------------------------------------------- rigid bodies
