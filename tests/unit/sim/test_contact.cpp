@@ -296,6 +296,25 @@ double self_energy(sim::Contact<Dim>& c, const std::vector<Vec<Dim>>& x, std::ve
   return e;
 }
 
+// f = −∂E/∂x of one membrane's contact, by central differences at every node and axis, to
+// abs_tol + rel_tol |f|.
+template <int Dim>
+void expect_minus_self_energy_gradient(sim::Contact<Dim>& c, std::vector<Vec<Dim>> x,
+                                       const std::vector<Vec<Dim>>& f, double abs_tol,
+                                       double rel_tol) {
+  auto g = f;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int d = 0; d < Dim; ++d) {
+      const double eps = 1e-7, x0 = x[i][d];
+      x[i][d] = x0 + eps;
+      const double Ep = self_energy(c, x, g);
+      x[i][d] = x0 - eps;
+      const double Em = self_energy(c, x, g);
+      x[i][d] = x0;
+      EXPECT_NEAR(-(Ep - Em) / (2 * eps), f[i][d], abs_tol + rel_tol * std::abs(f[i][d]));
+    }
+}
+
 // A closed membrane (a circle of 40 nodes, an icosphere of 162) squashed flat along its last
 // axis so the two sides come within d0, jittered: the self-contact force is minus the energy
 // gradient and sums to no force and no torque.
@@ -342,7 +361,6 @@ void check_self_gradient_and_balance() {
   EXPECT_NEAR(E, E_ref, 1e-12 * E_ref);
   Vec<Dim> F{};
   Vec3 T{};
-  auto g = f;
   for (std::size_t i = 0; i < x.size(); ++i) {
     F += f[i];
     Vec3 r{}, fi{};
@@ -351,16 +369,8 @@ void check_self_gradient_and_balance() {
       fi[d] = f[i][d];
     }
     T += cross(r, fi);
-    for (int d = 0; d < Dim; ++d) {
-      const double eps = 1e-7, x0 = x[i][d];
-      x[i][d] = x0 + eps;
-      const double Ep = self_energy(c, x, g);
-      x[i][d] = x0 - eps;
-      const double Em = self_energy(c, x, g);
-      x[i][d] = x0;
-      EXPECT_NEAR(-(Ep - Em) / (2 * eps), f[i][d], 1e-6 * k * d0 + 1e-6 * std::abs(f[i][d]));
-    }
   }
+  expect_minus_self_energy_gradient(c, x, f, 1e-6 * k * d0, 1e-6);
   for (int d = 0; d < Dim; ++d) EXPECT_NEAR(F[d], 0.0, 1e-12 * k * d0);
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(T[d], 0.0, 1e-12 * k * d0);
 }
@@ -490,20 +500,11 @@ TEST(Contact, AWallPushesNodesBackElastically) {
   sim::Contact<2> c(d0, k);
   c.add_wall({.axis = 1, .position = -0.5, .normal = 1.0});
   c.add_wall({.axis = 1, .position = 0.5, .normal = -1.0});
-  std::vector<Vec2> x{Vec2{{0.2, -0.45}}, Vec2{{0.0, 0.47}}, Vec2{{0.0, 0.0}}}, f(3), g(3);
+  std::vector<Vec2> x{Vec2{{0.2, -0.45}}, Vec2{{0.0, 0.47}}, Vec2{{0.0, 0.0}}}, f(3);
   const double E = self_energy(c, x, f);
   EXPECT_NEAR(E, 0.5 * k * (0.05 * 0.05 + 0.07 * 0.07), 1e-12);
   EXPECT_EQ(c.energy().walls, E);
-  for (std::size_t i = 0; i < x.size(); ++i)
-    for (int d = 0; d < 2; ++d) {
-      const double eps = 1e-7, x0 = x[i][d];
-      x[i][d] = x0 + eps;
-      const double Ep = self_energy(c, x, g);
-      x[i][d] = x0 - eps;
-      const double Em = self_energy(c, x, g);
-      x[i][d] = x0;
-      EXPECT_NEAR(-(Ep - Em) / (2 * eps), f[i][d], 1e-6 * k * d0);
-    }
+  expect_minus_self_energy_gradient(c, x, f, 1e-6 * k * d0, 0.0);
   auto bounce = [&](double dt, double& lowest) {
     Verlet<2> run{c, {Vec2{{0.0, -0.2}}}, {Vec2{{0.0, -1.0}}}, {Vec2{}}};
     lowest = 1.0;
