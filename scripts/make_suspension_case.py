@@ -22,11 +22,9 @@ GAMMA_DOT = 0.1
 CA = 0.05
 GAP = 0.3  # smallest initial surface gap between capsules, and to a wall [m]
 # The interior's incompressibility against the massless coupling's leak (docs/method/ibm.md
-# (I.26); 0.33 % by t gamma_dot = 6 for one capsule at a/h = 8, docs/validation.md): a volume
-# penalty E = kV/2 ((V - V0)/V0)^2 V0 of 1500 G_s/a. It barely holds the leak (capsule c00 by
-# t gamma_dot = 1.5: 0.18 % short with kV = 100, 0.13 % with 1000; docs/validation.md). Its
-# stiffness brings the step estimate (I.27) to 0.46 s, above dt = 0.1 s.
-KV = 1000.0
+# (I.26); 0.33 % by t gamma_dot = 6 for one capsule at a/h = 8, docs/validation.md): each
+# capsule's volume held at rest (membrane.hold_volume, (I.31)). A volume penalty kV = 1000 Pa
+# (1500 G_s/a) let the worst capsule lose 0.47 % by t gamma_dot = 10.
 # Without bending rigidity one capsule's mesh folded (an edge's dihedral angle turned by 90 deg)
 # at t gamma_dot = 7.5, the same step with contact stiffness 10 and 2 N/m: the neo-Hookean
 # membrane has no resistance to wrinkling under the compression of crowded collisions. A small
@@ -81,7 +79,8 @@ def main():
 # edit the script, not this file.
 #
 # Capsules: neo-Hookean membrane, a small bending modulus B = 0.01 G_s a^2 against mesh-scale
-#           folds, and a volume penalty (volume/global) against the massless coupling's leak.
+#           folds, and the volume held against the massless coupling's leak (membrane.hold_volume,
+#           docs/method/ibm.md (I.31)).
 # Shows:    many membranes sharing one topology (one icosphere connectivity for all); [contact]
 #           between membranes, self and walls (docs/method.md (C.7)); the wall_shear_stress probe
 #           and the relative viscosity eta_r = tau_w/(mu gamma_dot) (C.8); membrane_overlap and
@@ -92,9 +91,9 @@ def main():
 #           gamma_dot = {GAMMA_DOT:g} 1/s, Re = gamma_dot a^2/nu = {GAMMA_DOT:g}; Ca = mu a gamma_dot/(3 G_s) = {CA:g}
 #           (the convention of cases/capsule-neohookean-3d.toml); channel {length:.4f} x {HEIGHT:g} x
 #           {length:.4f} m, periodic in x and z, h = {h:.5f} m (a/h = {1 / h:.2f}).
-# Expected: eta_r = wall_shear.mean / (mu gamma_dot) = 1.80 +- 0.01 averaged over
-#           t gamma_dot = 6-20; membrane_overlap.intersections = 0 throughout; the worst
-#           capsule's volume off by up to 0.5 % (change.volume_max; docs/validation.md).
+# Expected: eta_r = wall_shear.mean / (mu gamma_dot) = 1.79 +- 0.01 averaged over
+#           t gamma_dot = 6-20; membrane_overlap.intersections = 0 throughout; every capsule's
+#           volume held to 1e-14 (change.volume_max; docs/validation.md).
 dimension = 3
 title = "{args.n} neo-Hookean capsules in shear (massless, contact)"
 
@@ -127,6 +126,7 @@ walls = true
 [[membrane]]
 name = "c{i:02d}"
 coupling = "massless"
+hold_volume = true
 mesh = {{ kind = "icosphere", level = 3, centre = [{c[0]:.6f}, {c[1]:.6f}, {c[2]:.6f}], radius = 1.0 }}
   [[membrane.force]]
   style = "hyperelastic/neo-hookean"
@@ -135,9 +135,6 @@ mesh = {{ kind = "icosphere", level = 3, centre = [{c[0]:.6f}, {c[1]:.6f}, {c[2]
   style = "bend/dihedral"
   B = {BEND!r}
   kb_from = "sphere"
-  [[membrane.force]]
-  style = "volume/global"
-  kV = {KV!r}
 """)
     w(probe_tables("c00", 0.3, 60.0))
     with open(args.output, "w") as f:
