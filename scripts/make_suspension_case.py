@@ -204,8 +204,8 @@ def write_rbc(args):
 # script, not this file.
 #
 # Cells:    the membrane of cases/rbc-shear.toml (Fedosov et al. 2010, mu0 = 6.3 pN/um, on the
-#           642-node biconcave mesh), its global area modulus at uDeviceX's ratio kA = 116 mu0
-#           (validation/rbc-stretching-mills2004/SOURCE.md) and its volume held at its rest value
+#           642-node biconcave mesh), a stiff global area penalty kA = 12000 pN/um (1900 mu0,
+#           still below the bilayer's own area modulus, 0.3-0.5 N/m) and its volume held at rest
 #           (membrane.hold_volume, docs/method/ibm.md (I.31)); discs in the shear plane on a
 #           jittered lattice of {RBC_SLOTS[0]} x {RBC_SLOTS[1]} x {RBC_SLOTS[2]} slots.
 # Shows:    50 cells sharing one topology; [contact] between cells, self and walls (docs/method.md
@@ -216,19 +216,20 @@ def write_rbc(args):
 # Units:    um, pN, s; eta = 10.7 mPa s inside and outside, gamma_dot = {RBC_GAMMA_DOT:g} 1/s (Ca =
 #           eta gamma_dot R0/mu0 = 0.88), Re = gamma_dot R0^2/nu = 0.1; channel {lx:.2f} x {ly:.2f} x
 #           {lz:.2f} um, periodic in x and z, h = {RBC_H:.4f} um (R0/h = 6).
-# Expected: volumes held to 2e-15; no crossing triangles between cells; but up to 4 crossing
-#           pairs within a cell from t gamma_dot = 8 (folds at the rims), areas off by up to
-#           1.7 %, and eta_r = 1.94 +- 0.03 over t gamma_dot = 6-20, still falling
-#           (docs/validation.md, suspension-rbc-3d).
+# Expected: volumes held to 2e-15; areas within 0.13 %; no crossing triangles between cells;
+#           but up to 4 crossing pairs within a cell from t gamma_dot = 13 (folds at the rims),
+#           and eta_r = 1.83 +- 0.03 over t gamma_dot = 6-20 (docs/validation.md,
+#           suspension-rbc-3d).
 dimension = 3
 title = "{n} red cells in shear (massless, volume held, contact)"
 
 [run]
 end_time = {end!r}   # t gamma_dot = 20
-dt = 0.0002              # CFL 0.37 at the walls; the massless step estimate is 0.0007 s (I.27)
+dt = 0.000025            # the area penalty's limit: kA = 2000 ran at 1e-4 s and not at 2e-4,
+                         # 12000 at 2.5e-5 and not at 5e-5 (the estimate (I.27), 0.0007 s, misses it)
 output_interval = {end / 4!r}
-progress_every = 50
-probe_every = 10
+progress_every = 400
+probe_every = 80
 max_stretch = 0.0        # as cases/rbc-shear.toml: single hinges fold at the tips, unrestored
 
 [fluid]
@@ -248,7 +249,7 @@ initial_field = {{ kind = "couette" }}
 
 [contact]
 distance = 0.3           # um: about 0.6 of the mean edge and 0.46 h
-stiffness = 50.0         # pN/um, far below C mu h/dt = 5200 pN/um ((C.7), (I.27))
+stiffness = 50.0         # pN/um, far below C mu h/dt = 42000 pN/um ((C.7), (I.27))
 self = true
 self_exclusion = 0.35    # um: 0.7 of the mean edge, so that the triangles one ring away repel a
                          # folding node (the default 2 d0 = 0.6 um: 62 crossing pairs by t gamma_dot = 20)
@@ -276,7 +277,7 @@ mesh = {{ kind = "biconcave", level = 3, centre = [{c[0]:.6f}, {c[1]:.6f}, {c[2]
   ka = 141.6
   [[membrane.force]]
   style = "area/global"
-  kA = 730.0
+  kA = 12000.0
 """)
     w(probe_tables("r00", 0.6, 6.0 / RBC_GAMMA_DOT))
     output = args.output or "cases/suspension-rbc-3d.toml"
