@@ -225,8 +225,7 @@ title = "{n} red cells in shear (massless, volume held, contact)"
 
 [run]
 end_time = {end!r}   # t gamma_dot = 20
-dt = 0.000025            # the area penalty's limit: kA = 2000 ran at 1e-4 s and not at 2e-4,
-                         # 12000 at 2.5e-5 and not at 5e-5 (the estimate (I.27), 0.0007 s, misses it)
+dt = 0.000025            # the area penalty's limit, C_A mu R/kA = 2.6e-5 s (docs/method/ibm.md (I.27b))
 output_interval = {end / 4!r}
 progress_every = 400
 probe_every = 80

@@ -289,6 +289,10 @@ build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
   }
   if (s.with_fluid) {
     s.stiffness_max = s.omega_max * s.omega_max * unit.total / model.membrane().n_nodes();
+    if constexpr (Dim == 3)
+      for (const auto& term : model.terms())
+        if (const auto* a = dynamic_cast<const structure::AreaGlobal<3>*>(term.get()))
+          s.area_modulus += a->modulus();
     s.substeps = 1;
     if (s.penalty) model.membrane().masses() = std::move(masses);
   } else {

@@ -8,10 +8,12 @@
 #include "velum/structure/model.hpp"
 #include "velum/structure/solver_interface.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,8 @@ struct MembraneSetup {
   /// with_fluid: the largest stiffness eigenvalue per node, K_max [N/m (3D), N/m² (2D)], for the
   /// time-step estimate (I.27)
   double stiffness_max = 0.0;
+  /// with_fluid, 3D: the sum of its area/global terms' kA [N/m], for the step estimate (I.27b)
+  double area_modulus = 0.0;
 
   structure::Model<Dim>& model() { return solver->model(); }
   const structure::Model<Dim>& model() const { return solver->model(); }
@@ -56,6 +60,15 @@ double massless_dt_estimate(double stiffness_max, double mu, double h) {
   const double c = Dim == 2 ? 45.0 : 150.0;
   return stiffness_max > 0.0 ? c * mu * (Dim == 3 ? h : 1.0) / stiffness_max
                              : std::numeric_limits<double>::infinity();
+}
+
+/// The step estimate of a global area penalty on a closed membrane moved with the fluid
+/// (docs/method/ibm.md (I.27b)): C_A μ R / kA, R = √(A/4π) the membrane's equivalent radius,
+/// C_A = 9 measured on the red cell in shear; `k_area` the sum of its area/global moduli.
+inline double global_area_dt_estimate(double k_area, double mu, double area) {
+  constexpr double c_area = 9.0;
+  return k_area > 0.0 ? c_area * mu * std::sqrt(area / (4.0 * std::numbers::pi)) / k_area
+                      : std::numeric_limits<double>::infinity();
 }
 
 /// Estimated peak bytes per membrane node of a run, for the memory check of make_mesh().

@@ -338,6 +338,9 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
         k += k_ghost;
       }
       const double limit = massless_dt_estimate<Dim>(k, mu, grid_.spacing[0]);
+      // (I.27b) a global area penalty's whole-membrane mode, which K_max does not see.
+      const double area_limit =
+          global_area_dt_estimate(s.area_modulus, mu, s.model().membrane().measure());
       if (s.penalty)
         log->info("membrane '{}': {} nodes moved with the fluid, their mass on ghosts tied by "
                   "springs and dashpots up to K + c/Δt = {:.3g} (docs/method/ibm.md "
@@ -345,8 +348,11 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
                   s.name, s.model().membrane().n_nodes(), k_ghost, limit);
       else
         log->info("membrane '{}': {} nodes, massless (moved with the fluid); the explicit "
-                  "coupling's step estimate {:.3g} s (docs/method/ibm.md (I.27))",
-                  s.name, s.model().membrane().n_nodes(), limit);
+                  "coupling's step estimate {:.3g} s (docs/method/ibm.md (I.27)){}",
+                  s.name, s.model().membrane().n_nodes(), limit,
+                  std::isfinite(area_limit)
+                      ? fmt::format(", {:.3g} s for its area/global penalty (I.27b)", area_limit)
+                      : "");
       if (dt > limit)
         log->warn("membrane '{}': run.dt = {:g} s exceeds the explicit coupling's estimate "
                   "{:.3g} s = C μ h^{}/K (K = {:.3g}{}): it will likely be unstable; lower "
@@ -354,6 +360,11 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
                   s.name, dt, limit, Dim - 2, k,
                   s.penalty ? fmt::format(", the ghosts' {:.3g}", k_ghost) : "",
                   s.penalty ? " or its ghosts' springs (membrane.penalty_stiffness)" : "");
+      if (dt > area_limit)
+        log->warn("membrane '{}': run.dt = {:g} s exceeds the step estimate of its area/global "
+                  "penalty, {:.3g} s = C_A μ R/kA (kA = {:.3g}, R = √(A/4π); docs/method/ibm.md "
+                  "(I.27b)): it will likely be unstable; lower run.dt or kA",
+                  s.name, dt, area_limit, s.area_modulus);
       continue;
     }
     // Explicit integrators: stable for ω_max·(dt/K) below ~2 (symplectic) or 2.8 (RK4).

@@ -82,6 +82,8 @@ public:
   bool is_internal() const override { return true; }
   bool zero_at_rest() const override { return target_is_rest_; }
   std::size_t n_elements() const override { return topo_->cells().size(); }
+  /// kA, for the step estimate of a membrane moved with the fluid (docs/method/ibm.md (I.27b)).
+  double modulus() const { return kA_; }
 
 private:
   std::shared_ptr<const mesh::Topology<Dim>> topo_;
