@@ -24,6 +24,7 @@
 
 using namespace velum;
 using namespace velum::fluid;
+using velum::fluid::mpi_test::add_difference;
 using velum::fluid::mpi_test::global_max;
 using velum::fluid::mpi_test::options;
 using namespace velum::fluid::distributed;
@@ -242,19 +243,8 @@ void compare_projection(const GridSpec<Dim>& g, bool fft_thomas, const char* nam
   proj.project(u, p, ns.dt(), params.nu);
 
   double err_u = 0.0, err_p = 0.0, scale_u = 0.0, scale_p = 0.0;
-  const Layout<Dim> whole_layout(g.cells, 1);
-  for (int c = -1; c < Dim; ++c) {
-    Field<Dim> back(whole_layout);
-    gather(sl, c < 0 ? p : u[static_cast<std::size_t>(c)], root ? &back : nullptr, c);
-    if (!root) continue;
-    const Field<Dim>& serial = c < 0 ? ns.p() : ns.u(c);
-    double& err = c < 0 ? err_p : err_u;
-    double& scale = c < 0 ? scale_p : scale_u;
-    for_box(whole_layout, mac::points(g, c), [&](std::ptrdiff_t idx, const std::array<int, Dim>&) {
-      err = std::max(err, std::abs(back.data()[idx] - serial.data()[idx]));
-      scale = std::max(scale, std::abs(serial.data()[idx]));
-    });
-  }
+  for (int c = 0; c < Dim; ++c) add_difference<Dim>(sl, u[c], ns.u(c), c, err_u, scale_u);
+  add_difference<Dim>(sl, p, ns.p(), -1, err_p, scale_p);
   const double rel_u = global_max(root ? err_u / scale_u : 0.0);
   const double rel_p = global_max(root ? err_p / scale_p : 0.0);
   EXPECT_LE(rel_u, 1e-12) << name;

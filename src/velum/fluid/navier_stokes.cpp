@@ -5,6 +5,7 @@
 #include "velum/fluid/adi_solver.hpp"
 #include "velum/fluid/mac_index.hpp"
 #include "velum/fluid/stencils.hpp"
+#include "velum/fluid/step_size.hpp"
 #include "velum/fluid/velocity_scan.hpp"
 
 #include <algorithm>
@@ -17,20 +18,7 @@ template <int Dim>
 NavierStokes<Dim>::NavierStokes(const GridSpec<Dim>& grid, const FluidParams& params)
     : grid_(grid), params_(params), layout_(grid.cells, 1) {
   grid_.validate();
-  VELUM_CHECK(params_.nu >= 0.0 && std::isfinite(params_.nu),
-              "fluid: nu = {} m^2/s; the kinematic viscosity must be >= 0", params_.nu);
-  VELUM_CHECK(params_.cfl_max > 0.0, "fluid: cfl_max = {} must be positive", params_.cfl_max);
-  if (params_.cfl_target > 0.0) {
-    VELUM_CHECK(params_.cfl_target <= params_.cfl_max,
-                "fluid: cfl_target = {} exceeds cfl_max = {}; lower cfl_target", params_.cfl_target,
-                params_.cfl_max);
-    VELUM_CHECK(params_.dt_max > 0.0, "fluid: dt_max = {} s must be positive", params_.dt_max);
-  } else {
-    VELUM_CHECK(params_.dt > 0.0 && std::isfinite(params_.dt),
-                "fluid: dt = {} s; give a positive fixed dt or set fluid.cfl > 0 for adaptive "
-                "stepping",
-                params_.dt);
-  }
+  detail::check_step_params(params_);
   for (int d = 0; d < Dim; ++d) {
     h_[d] = grid_.spacing[d];
     inv_h_[d] = 1.0 / h_[d];
@@ -256,28 +244,12 @@ void NavierStokes<Dim>::predict() {
       std::copy(u_[cc].data(), u_[cc].data() + layout_.total, u_old_[cc].data());
     }
   // Time step and stability numbers from u^n (umax_ was computed at the end of the last step).
-  double rate = 0.0;
-  int worst = 0;
-  for (int d = 0; d < Dim; ++d) {
-    rate += umax_[d] * inv_h_[d];
-    if (umax_[d] * inv_h_[d] > umax_[worst] * inv_h_[worst]) worst = d;
-  }
-  if (params_.cfl_target > 0.0) {
-    double dt = rate > 0.0 ? params_.cfl_target / rate : params_.dt_max;
-    dt = std::min(dt, params_.dt_max);
-    if (dt_prev_ > 0.0) dt = std::min(dt, params_.dt_growth * dt_prev_);
-    VELUM_CHECK(std::isfinite(dt) && dt > 0.0,
-                "fluid: adaptive dt is undefined at step {} (the fluid is at rest and dt_max is "
-                "infinite); set fluid.dt_max",
-                step_);
-    dt_ = dt;
-  } else {
-    dt_ = params_.dt;
-  }
-  double diff = 0.0;
-  for (int d = 0; d < Dim; ++d) diff += inv_h2_[d];
-  stats_.cfl = dt_ * rate;
-  stats_.diffusion = params_.nu * dt_ * diff;
+  const detail::StepSize size =
+      detail::step_size<Dim>(params_, umax_, inv_h_, inv_h2_, dt_prev_, step_);
+  dt_ = size.dt;
+  const int worst = size.worst;
+  stats_.cfl = size.cfl;
+  stats_.diffusion = size.diffusion;
   stats_.dt = dt_;
   if (stats_.cfl > params_.cfl_max) {
     const double* uw = u_[static_cast<std::size_t>(worst)].data();
@@ -303,12 +275,7 @@ void NavierStokes<Dim>::predict() {
 
   // method (F.7)-(F.8): explicit right-hand side and predictor. AB2 with variable-step weights;
   // forward Euler on the first step.
-  double b0 = 1.0, b1 = 0.0;
-  if (have_prev_nl_ && dt_prev_ > 0.0) {
-    const double r = dt_ / dt_prev_;
-    b0 = 1.0 + 0.5 * r;
-    b1 = -0.5 * r;
-  }
+  const auto [b0, b1] = detail::ab2_weights(have_prev_nl_, dt_, dt_prev_);
   const double nu = params_.nu, dt = dt_;
   const double* pp = p_.data();
   const bool keep_ut = params_.store_predictor;
@@ -322,28 +289,9 @@ void NavierStokes<Dim>::predict() {
     double* ut = keep_ut ? utilde_[cc].data() : nullptr;
     const double f0 = params_.body_force[cc];
     const Box<Dim> ub = unknowns(c);
-    auto rowfn = [&](std::ptrdiff_t idx0, const Index& I, int len) {
-      const std::ptrdiff_t bi = detail::solver_index(*visc_[cc], ub, I);
-      auto row = [&]<int C>() {
-        auto call = [&]<bool UT, bool DELTA>() {
-          detail::predict_row<Dim, C, UT, DELTA>(up, pp, nl, rhs, ut, layout_.stride, inv_h_,
-                                                 inv_h2_, b0, b1, nu, dt, f0, idx0, bi, len);
-        };
-        if (ut && delta)
-          call.template operator()<true, true>();
-        else if (ut)
-          call.template operator()<true, false>();
-        else if (delta)
-          call.template operator()<false, true>();
-        else
-          call.template operator()<false, false>();
-      };
-      if (c == 0) row.template operator()<0>();
-      if (c == 1) row.template operator()<1>();
-      if constexpr (Dim == 3)
-        if (c == 2) row.template operator()<Dim - 1>();
-    };
-    for_box_rows_tiled(layout_, ub, detail::kPredictorTile, rowfn);
+    detail::predict_cells<Dim>(
+        layout_, ub, c, up, pp, nl, rhs, ut, delta, inv_h_, inv_h2_, b0, b1, nu, dt, f0,
+        [&](const Index& I) { return detail::solver_index(*visc_[cc], ub, I); });
     clear_force(c); // what the last step's after-viscous stage left
   }
   force_applied_ = false;
@@ -420,32 +368,10 @@ void NavierStokes<Dim>::solve_viscous() {
       clear_force(c);
     }
     if (beta > 0.0) {
-      for (int d = 0; d < Dim; ++d) {
-        if (grid_.periodic(d)) continue;
-        const int n = grid_.cells[d];
-        for (int side = 0; side < 2; ++side) {
-          const int face = face_index(d, side);
-          double w = 0.0; // weight of the boundary value in the first unknown's stencil
-          Box<Dim> b = ub;
-          if (c == d) {
-            w = inv_h2_[d];
-            b.lo[d] = side == 0 ? 1 : n - 1;
-          } else if (boundary_.dirichlet_tangential(face)) {
-            w = 2.0 * inv_h2_[d];
-            b.lo[d] = side == 0 ? 0 : n - 1;
-          } else {
-            continue; // slip: homogeneous Neumann, nothing to add
-          }
-          b.hi[d] = b.lo[d] + 1;
-          // (F.29b) with the delta form: beta (B^{n+1} - B^n); predict() added beta L u^n with
-          // B^n in the ghosts.
-          const std::vector<double>* before = delta ? &boundary_.old_plane(face, c) : nullptr;
-          for_box(layout_, b, [&](std::ptrdiff_t, const Index& I) {
-            const double old_value = before ? (*before)[boundary_.plane_index(face, I)] : 0.0;
-            buf[bidx(I)] += beta * w * (boundary_.value(face, c, I) - old_value);
-          });
-        }
-      }
+      // (F.29b) with the delta form: beta (B^{n+1} - B^n); predict() added beta L u^n with B^n
+      // in the ghosts.
+      detail::add_viscous_boundary<Dim>(grid_, boundary_, layout_, ub, 0, c, beta, inv_h2_, delta,
+                                        [&](const Index& I) -> double& { return buf[bidx(I)]; });
       if (delta) { // the buffer holds r - (1 - beta L) u^n; u (still u^n) gets the increment
         double* u0 = uc + layout_.offset(ub.lo);
         adi_[cc]->solve_delta(-beta, u0, layout_.stride, u0);
@@ -561,11 +487,7 @@ void NavierStokes<Dim>::update_div_stats() {
 
 template <int Dim>
 void NavierStokes<Dim>::div_stats_from(double max_div) {
-  stats_.u_max = *std::max_element(umax_.begin(), umax_.end());
-  stats_.max_div = max_div;
-  double hmin = h_[0];
-  for (int d = 1; d < Dim; ++d) hmin = std::min(hmin, h_[d]);
-  stats_.div_number = stats_.u_max > 0.0 ? stats_.max_div * hmin / stats_.u_max : 0.0;
+  detail::set_div_stats<Dim>(stats_, umax_, max_div, h_);
 }
 
 template <int Dim>

@@ -1,11 +1,15 @@
 #pragma once
 /// \file The row kernels of the Navier-Stokes stages (navier_stokes.cpp): the predictor (F.5)-(F.8)
-/// and the fused projection (F.11)-(F.12) on one x-row, the point Laplacian (F.6), and where a
-/// point sits in a viscous solver's buffer. In a header, so the loops that call them per row or
-/// per point (navier_stokes.cpp, poisson_check.cpp) see their bodies and vectorise them. Internal
-/// linkage (the unnamed namespace): each kernel instance is called from one place, and GCC
-/// inlines a function called once only when no other unit can call it.
+/// and the fused projection (F.11)-(F.12) on one x-row and over a box of rows, the boundary terms
+/// of the viscous solve (F.18), the point Laplacian (F.6), and where a point sits in a viscous
+/// solver's buffer. The box-wide kernels take the box and where a row goes in the solver's
+/// buffer, so the slabs of fluid/distributed/ run the same loops as the whole grid. In a header, so
+/// the loops that call them per row or per point (navier_stokes.cpp, poisson_check.cpp) see their
+/// bodies and vectorise them. Internal linkage (the unnamed namespace): each kernel instance is
+/// called from one place, and GCC inlines a function called once only when no other unit can call
+/// it.
 #include "velum/core/vec.hpp"
+#include "velum/fluid/boundary.hpp"
 #include "velum/fluid/field.hpp"
 #include "velum/fluid/grid.hpp"
 #include "velum/fluid/helmholtz_solver.hpp"
@@ -87,6 +91,82 @@ void predict_row(const std::array<const double*, Dim>& u, const double* __restri
       if constexpr (UT) ut[i] = r + 0.5 * dt * nu * lu;
     }
     nl[i] = n;
+  }
+}
+
+/// The predictor pass (F.7)-(F.8) of component c over the unknowns ub (indices of layout L): each
+/// x-row through predict_row, its right-hand side written to rhs + row(I) for the row at I (the
+/// CN solver's buffer), N^n to nl, u~ to ut when ut is not null; delta: the factorised solve's
+/// right-hand side (F.29b). Tiled along y (kPredictorTile); the rows are independent.
+template <int Dim, class RowOf>
+void predict_cells(const Layout<Dim>& L, const Box<Dim>& ub, int c,
+                   const std::array<const double*, Dim>& up, const double* pp, double* nl,
+                   double* rhs, double* ut, bool delta, const Vec<Dim>& ih, const Vec<Dim>& ih2,
+                   double b0, double b1, double nu, double dt, double f0, RowOf&& row) {
+  auto rowfn = [&](std::ptrdiff_t idx0, const std::array<int, Dim>& I, int len) {
+    const std::ptrdiff_t bi = row(I);
+    auto kernel = [&]<int C>() {
+      auto call = [&]<bool UT, bool DELTA>() {
+        predict_row<Dim, C, UT, DELTA>(up, pp, nl, rhs, ut, L.stride, ih, ih2, b0, b1, nu, dt, f0,
+                                       idx0, bi, len);
+      };
+      if (ut && delta)
+        call.template operator()<true, true>();
+      else if (ut)
+        call.template operator()<true, false>();
+      else if (delta)
+        call.template operator()<false, true>();
+      else
+        call.template operator()<false, false>();
+    };
+    if (c == 0) kernel.template operator()<0>();
+    if (c == 1) kernel.template operator()<1>();
+    if constexpr (Dim == 3)
+      if (c == 2) kernel.template operator()<Dim - 1>();
+  };
+  for_box_rows_tiled(L, ub, kPredictorTile, rowfn);
+}
+
+/// The boundary terms of the viscous solve (F.9), (F.18): beta w (B^{n+1} - B^n) added at the
+/// first and last unknowns of component c next to each non-periodic face (w = 1/h^2 for the
+/// normal component, 2/h^2 for a Dirichlet tangential one, none for slip; B^n only with the
+/// delta form (F.29b), else 0). ub: the unknowns held, in the indices of layout L, which holds
+/// the planes k = I_last + first of the grid's last axis (0 for the whole grid); a face whose
+/// unknowns lie outside ub adds nothing. at(I): the buffer value of the unknown at I.
+template <int Dim, class At>
+void add_viscous_boundary(const GridSpec<Dim>& g, const BoundaryData<Dim>& bd, const Layout<Dim>& L,
+                          const Box<Dim>& ub, int first, int c, double beta, const Vec<Dim>& ih2,
+                          bool delta, At&& at) {
+  constexpr int D = Dim - 1;
+  for (int d = 0; d < Dim; ++d) {
+    if (g.periodic(d)) continue;
+    const int n = g.cells[d];
+    const int shift = d == D ? first : 0;
+    for (int side = 0; side < 2; ++side) {
+      const int face = face_index(d, side);
+      double w = 0.0; // weight of the boundary value in the first unknown's stencil
+      int plane = 0;  // the unknowns next to the face, in the grid's indices
+      if (c == d) {
+        w = ih2[d];
+        plane = side == 0 ? 1 : n - 1;
+      } else if (bd.dirichlet_tangential(face)) {
+        w = 2.0 * ih2[d];
+        plane = side == 0 ? 0 : n - 1;
+      } else {
+        continue; // slip: homogeneous Neumann, nothing to add
+      }
+      Box<Dim> b = ub;
+      b.lo[d] = plane - shift;
+      b.hi[d] = b.lo[d] + 1;
+      if (b.lo[d] < ub.lo[d] || b.hi[d] > ub.hi[d]) continue; // on another slab
+      const std::vector<double>* before = delta ? &bd.old_plane(face, c) : nullptr;
+      for_box(L, b, [&](std::ptrdiff_t, const std::array<int, Dim>& I) {
+        std::array<int, Dim> J = I; // the grid's index
+        J[D] += first;
+        const double old_value = before ? (*before)[bd.plane_index(face, J)] : 0.0;
+        at(I) += beta * w * (bd.value(face, c, J) - old_value);
+      });
+    }
   }
 }
 
