@@ -151,6 +151,24 @@ TEST(SlabStep, ShearBetweenWalls2D) {
   compare_steps<2>(g, p, 40, sheared<2>(g), "2D lid-driven cavity, adaptive dt");
 }
 
+TEST(SlabStep, InflowProfileAndSlip2D) {
+  // A pulsating profile enters at x- and leaves at x+ (both inflow faces, so the net flux is
+  // zero), a wall at y-, a slip face at y+: the inflow data at t^{n+1} on every rank.
+  GridSpec<2> g = GridSpec<2>::box({32, 26}, {3.0, 1.0});
+  auto profile = [](const Vec<2>& x, double t) {
+    return Vec<2>{(1.0 + 0.5 * std::sin(3.0 * t)) * x[1] * (2.0 - x[1]), 0.0};
+  };
+  for (int side = 0; side < 2; ++side) {
+    g.face(0, side).type = BcType::inflow;
+    g.face(0, side).profile = profile;
+  }
+  g.face(1, 0).type = BcType::wall;
+  g.face(1, 1).type = BcType::slip;
+  compare_steps<2>(
+      g, params_for(ViscousSolver::exact, 0.02, 0.004), 40,
+      [&](const Vec<2>& x) { return profile(x, 0.0); }, "2D inflow profile, slip");
+}
+
 TEST(SlabStep, TaylorGreen3D) {
   // 18 planes: 5, 5, 5, 3 on 4 ranks; adaptive dt.
   const GridSpec<3> g = GridSpec<3>::box({16, 12, 18}, {1.0, 1.2, 1.4});
