@@ -4,6 +4,7 @@
 #include "velum/io/mesh_io.hpp"
 #include "velum/mesh/generators.hpp"
 #include "velum/structure/forces/area_volume.hpp"
+#include "velum/structure/forces/membrane_viscosity.hpp"
 #include "velum/structure/term_schema.hpp"
 #include "velum/structure/terms.hpp"
 
@@ -301,6 +302,9 @@ build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
         if (const auto* a = dynamic_cast<const structure::AreaGlobal<3>*>(term.get());
             a && !s.hold_area) // held (I.32), the penalty's whole-membrane mode is gone
           s.area_modulus += a->modulus();
+    for (const auto& term : model.terms())
+      if (const auto* v = dynamic_cast<const structure::MembraneViscosity<Dim>*>(term.get()))
+        s.membrane_viscosity += v->gamma_c();
     s.substeps = 1;
     if (s.penalty) model.membrane().masses() = std::move(masses);
   } else {

@@ -51,6 +51,8 @@ struct MembraneSetup {
   double stiffness_max = 0.0;
   /// with_fluid, 3D: the sum of its area/global terms' kA [N/m], for the step estimate (I.27b)
   double area_modulus = 0.0;
+  /// with_fluid: the sum of its damping/membrane terms' γ_C [N s/m], for the step estimate (I.27c)
+  double membrane_viscosity = 0.0;
 
   structure::Model<Dim>& model() { return solver->model(); }
   const structure::Model<Dim>& model() const { return solver->model(); }
@@ -73,6 +75,15 @@ inline double global_area_dt_estimate(double k_area, double mu, double area) {
   constexpr double c_area = 9.0;
   return k_area > 0.0 ? c_area * mu * std::sqrt(area / (4.0 * std::numbers::pi)) / k_area
                       : std::numeric_limits<double>::infinity();
+}
+
+/// The step estimate of a membrane viscosity (damping/membrane) on a membrane moved with the
+/// fluid (docs/method/ibm.md (I.27c)), 3D: C_η ρ h³ / γ_C, C_η = 4 measured on the red cell in
+/// shear; `gamma_c` the sum of its terms' γ_C, `rho` the fluid's density, `h` the grid spacing.
+inline double membrane_viscosity_dt_estimate(double gamma_c, double rho, double h) {
+  constexpr double c_eta = 4.0;
+  return gamma_c > 0.0 ? c_eta * rho * h * h * h / gamma_c
+                       : std::numeric_limits<double>::infinity();
 }
 
 /// Estimated peak bytes per membrane node of a run, for the memory check of make_mesh().

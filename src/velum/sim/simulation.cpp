@@ -373,6 +373,12 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
       // (I.27b) a global area penalty's whole-membrane mode, which K_max does not see.
       const double area_limit =
           global_area_dt_estimate(s.area_modulus, mu, s.model().membrane().measure());
+      // (I.27c) a membrane viscosity, explicit in the node velocities: the fluid's inertia
+      // within the kernel's reach must absorb the dissipative force of one step (3D only).
+      const double viscous_limit =
+          Dim == 3 ? membrane_viscosity_dt_estimate(s.membrane_viscosity, fluid_density_,
+                                                    grid_.spacing[0])
+                   : std::numeric_limits<double>::infinity();
       if (s.penalty)
         log->info("membrane '{}': {} nodes moved with the fluid, their mass on ghosts tied by "
                   "springs and dashpots up to K + c/Δt = {:.3g} (docs/method/ibm.md "
@@ -380,10 +386,13 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
                   s.name, s.model().membrane().n_nodes(), k_ghost, limit);
       else
         log->info("membrane '{}': {} nodes, massless (moved with the fluid); the explicit "
-                  "coupling's step estimate {:.3g} s (docs/method/ibm.md (I.27)){}",
+                  "coupling's step estimate {:.3g} s (docs/method/ibm.md (I.27)){}{}",
                   s.name, s.model().membrane().n_nodes(), limit,
                   std::isfinite(area_limit)
                       ? fmt::format(", {:.3g} s for its area/global penalty (I.27b)", area_limit)
+                      : "",
+                  std::isfinite(viscous_limit)
+                      ? fmt::format(", {:.3g} s for its membrane viscosity (I.27c)", viscous_limit)
                       : "");
       if (dt > limit)
         log->warn("membrane '{}': run.dt = {:g} s exceeds the explicit coupling's estimate "
@@ -397,6 +406,11 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
                   "penalty, {:.3g} s = C_A μ R/kA (kA = {:.3g}, R = √(A/4π); docs/method/ibm.md "
                   "(I.27b)): it will likely be unstable; lower run.dt or kA",
                   s.name, dt, area_limit, s.area_modulus);
+      if (dt > viscous_limit)
+        log->warn("membrane '{}': run.dt = {:g} s exceeds the step estimate of its membrane "
+                  "viscosity, {:.3g} s = C_η ρ h³/γ_C (γ_C = {:.3g}; docs/method/ibm.md (I.27c)): "
+                  "it will likely be unstable; lower run.dt or eta_m",
+                  s.name, dt, viscous_limit, s.membrane_viscosity);
       continue;
     }
     // Explicit integrators: stable for ω_max·(dt/K) below ~2 (symplectic) or 2.8 (RK4).

@@ -51,6 +51,18 @@ public:
   }
 };
 
+/// A term of velocity-dependent forces only (damping, viscosity): no energy, no position
+/// forces, none at rest velocity; it adds only add_velocity_forces.
+template <int Dim>
+class DissipativeTerm : public ForceTerm<Dim> {
+public:
+  using VecD = Vec<Dim>;
+  double energy(std::span<const VecD>) const override { return 0.0; }
+  void add_forces(std::span<const VecD>, std::span<VecD>) const override {}
+  bool is_conservative() const override { return false; }
+  bool zero_at_rest() const override { return true; }
+};
+
 /// The two bending energies of thesis eqs. (3.5) and (3.6).
 enum class BendEnergy {
   cosine,    ///< W^F = k_b [1 - cos(theta - theta0)]   (thesis 3.5)

@@ -7,6 +7,7 @@
 #include "velum/structure/forces/bending.hpp"
 #include "velum/structure/forces/hyperelastic.hpp"
 #include "velum/structure/forces/loads.hpp"
+#include "velum/structure/forces/membrane_viscosity.hpp"
 #include "velum/structure/forces/springs.hpp"
 #include "velum/structure/param_spec.hpp"
 
@@ -37,6 +38,7 @@ config::Section force_schema() {
   add<PointLoadParams>(s);
   add<BeadLoadParams>(s);
   add<ViscousDampingParams>(s);
+  add<MembraneViscosityParams>(s);
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include "velum/structure/forces/bending.hpp"
 #include "velum/structure/forces/hyperelastic.hpp"
 #include "velum/structure/forces/loads.hpp"
+#include "velum/structure/forces/membrane_viscosity.hpp"
 #include "velum/structure/forces/springs.hpp"
 
 namespace velum::structure {
@@ -36,6 +37,7 @@ Tables<Dim> build() {
   t.template add<PointLoad<Dim>>();
   t.template add<BeadLoad<Dim>>();
   t.template add<ViscousDamping<Dim>>();
+  t.template add<MembraneViscosity<Dim>>();
   if constexpr (Dim == 2) {
     t.template add<BendAngle>();
   } else {

@@ -70,6 +70,24 @@ inline Mesh3 sheet(int nx, int ny, double Lx, double Ly) {
   return {mesh::Topology<3>::from_cells(static_cast<int>(x.size()), cells, p), x, "sheet"};
 }
 
+/// nx x ny rhombic patch of equilateral triangles of side a in the plane z = 0 (2 nx ny
+/// triangles; its edges along 0°, 60° and 120°).
+inline Mesh3 equilateral_patch(int nx, int ny, double a) {
+  std::vector<Vec3> x;
+  const double hy = a * std::sqrt(3.0) / 2.0;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) x.push_back(Vec3{{a * i + 0.5 * a * j, hy * j, 0.0}});
+  auto id = [&](int i, int j) { return j * (nx + 1) + i; };
+  std::vector<std::array<int, 3>> cells;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      cells.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+      cells.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return {mesh::Topology<3>::from_cells(static_cast<int>(x.size()), cells, {}), x,
+          "equilateral patch"};
+}
+
 /// nx x ny cells on [0,Lx]x[0,Ly], four triangles per cell around a centre node (thesis fig.
 /// 3.6c). Patches as sheet().
 inline Mesh3 crossed_sheet(int nx, int ny, double Lx, double Ly) {

@@ -106,6 +106,8 @@ void check_all_terms() {
         const auto x = perturbed<Dim>(c.rest, 0.05, 17 + static_cast<unsigned>(e));
         const auto f = forces(*term, x);
         const double fmax = max_norm(f);
+        // The forces the internal-term check (3) sums: F(x), or a dissipative term's F(x, v).
+        std::vector<Vec<Dim>> checked = f;
 
         if (term->is_conservative()) {
           ASSERT_GT(fmax, 0.0);
@@ -133,6 +135,7 @@ void check_all_terms() {
           double power = 0.0;
           for (std::size_t i = 0; i < v.size(); ++i) power += dot(fv[i], v[i]);
           EXPECT_LT(power, 0.0);
+          checked = fv;
         }
         // (3) internal terms: zero net force and torque
         if (term->is_internal()) {
@@ -140,15 +143,16 @@ void check_all_terms() {
           Vec<3> torque{};
           double scale = 0.0, tscale = 0.0;
           for (std::size_t i = 0; i < x.size(); ++i) {
-            net += f[i];
-            scale += norm(f[i]);
-            tscale += norm(f[i]) * norm(x[i]);
+            net += checked[i];
+            scale += norm(checked[i]);
+            tscale += norm(checked[i]) * norm(x[i]);
             if constexpr (Dim == 2) {
-              torque[2] += cross(x[i], f[i]);
+              torque[2] += cross(x[i], checked[i]);
             } else {
-              torque += cross(x[i], f[i]);
+              torque += cross(x[i], checked[i]);
             }
           }
+          ASSERT_GT(scale, 0.0);
           EXPECT_LT(norm(net), 1e-12 * scale);
           EXPECT_LT(norm(torque), 1e-12 * tscale);
         }
@@ -177,7 +181,7 @@ TEST(ForceTerms, RegistryListsAllStyles) {
   auto s2 = term_registry<2>().styles();
   auto s3 = term_registry<3>().styles();
   for (const char* s : {"spring/linear", "area/global", "volume/global", "load/gravity",
-                        "load/point", "load/pressure", "damping/viscous"}) {
+                        "load/point", "load/pressure", "damping/viscous", "damping/membrane"}) {
     EXPECT_TRUE(term_registry<2>().contains(s)) << s;
     EXPECT_TRUE(term_registry<3>().contains(s)) << s;
   }

@@ -9,6 +9,7 @@
 // (√3/2) E h (ν = 0) the energy density is W = λ/2 (tr ε)² + μ ε:ε with λ = μ = 3 E h / 8: a 2D
 // Young's modulus E h, Poisson ratio 1/3, shear modulus G_s = 3 E h / 8 and area modulus K_s = λ +
 // μ = 3 E h / 4 (the moduli a capsule's capillary number needs).
+#include "meshes.hpp"
 #include "velum/structure/membrane.hpp"
 #include "velum/structure/terms.hpp"
 
@@ -29,20 +30,8 @@ struct Lattice {
 
 // nx × ny rhombic patch of equilateral triangles of side a (2 nx ny triangles).
 Lattice lattice(int nx, int ny, double a) {
-  Lattice l;
-  const double hy = a * std::sqrt(3.0) / 2.0;
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) l.x.push_back(Vec3{{a * i + 0.5 * a * j, hy * j, 0.0}});
-  auto id = [&](int i, int j) { return j * (nx + 1) + i; };
-  std::vector<std::array<int, 3>> cells;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      cells.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
-      cells.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  l.topo = mesh::Topology<3>::from_cells(static_cast<int>(l.x.size()), cells, {});
-  l.area = 2.0 * nx * ny * (std::sqrt(3.0) / 4.0) * a * a;
-  return l;
+  auto m = testing::equilateral_patch(nx, ny, a);
+  return {m.topo, m.x, 2.0 * nx * ny * (std::sqrt(3.0) / 4.0) * a * a};
 }
 
 // Energy density of the lattice under x -> (I + ε) x, ε = [[exx, exy], [exy, eyy]].

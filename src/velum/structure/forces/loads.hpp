@@ -83,7 +83,7 @@ struct ViscousDampingParams {
 };
 
 template <int Dim>
-class ViscousDamping final : public ForceTerm<Dim> {
+class ViscousDamping final : public DissipativeTerm<Dim> {
 public:
   using VecD = Vec<Dim>;
   using Params = ViscousDampingParams;
@@ -91,13 +91,9 @@ public:
   ViscousDamping(const Membrane<Dim>& rest, const Params& p);
   static std::vector<ParamTable> examples();
   std::string style() const override { return name; }
-  double energy(std::span<const VecD>) const override { return 0.0; }
-  void add_forces(std::span<const VecD>, std::span<VecD>) const override {}
   void add_velocity_forces(std::span<const VecD> x, std::span<const VecD> v,
                            std::span<VecD> f) const override;
-  bool is_conservative() const override { return false; }
   bool is_internal() const override { return false; }
-  bool zero_at_rest() const override { return true; }
   std::size_t n_elements() const override { return n_; }
 
 private:
