@@ -183,17 +183,19 @@ RBC_CELLS = (66, 28, 46)  # 43.0 x 18.2 x 30.0 um
 RBC_SLOTS = (5, 2, 5)
 RBC_GAMMA_DOT = 133.0  # 1/s: Ca = eta gamma_dot R0/mu0 = 0.88 at eta = 10.7 mPa s
 RBC_VOLUME = 93.5  # um^3, the level-3 biconcave mesh's (for the haematocrit in the header)
-# --hold-area: the area held (I.32) instead of the kA = 12000 pN/um penalty and its step limit
+# --hold-area: the area held (I.32) instead of the kA = 18000 pN/um penalty and its step limit
 # (I.27b); the step is then the fluid's CFL limit (0.3 ms tripped cfl_max = 0.8 at t gamma_dot =
 # 7.3, 0.25 ms fixed at 8.8, where rims near the walls raise |u| + |v| + |w| to 1.9 U_wall).
 HOLD_AREA_DT = 0.00025  # s, the largest step
 HOLD_AREA_CFL = 0.6
 HOLD_AREA_END = 40.0  # t gamma_dot
+PENALTY_END = 40.0  # t gamma_dot, the run with the area penalty
+PENALTY_T_START = 10.0  # t gamma_dot, where its eta_r average starts
 
 
 GLOBAL_AREA = """  [[membrane.force]]
   style = "area/global"
-  kA = 12000.0
+  kA = 18000.0
 """
 
 
@@ -214,13 +216,13 @@ def write_rbc(args):
     ht = n * RBC_VOLUME / (lx * ly * lz)
     u_wall = RBC_GAMMA_DOT * ly / 2
     hold = args.hold_area
-    end = (HOLD_AREA_END if hold else 20.0) / RBC_GAMMA_DOT
+    end = (HOLD_AREA_END if hold else PENALTY_END) / RBC_GAMMA_DOT
     dt_line = (f"dt = {HOLD_AREA_DT!r}           # the CFL limit; the area held, no area penalty"
                if hold else
-               "dt = 0.000025            # the area penalty's limit, C_A mu R/kA = 2.6e-5 s "
+               "dt = 0.000017            # the area penalty's limit, C_A mu R/kA = 1.74e-5 s "
                "(docs/method/ibm.md (I.27b))")
     adaptive = f"cfl = {HOLD_AREA_CFL!r}\ndt_max = {HOLD_AREA_DT!r}\n" if hold else ""
-    probe_every = round(0.002 / HOLD_AREA_DT) if hold else 80
+    probe_every = round(0.002 / HOLD_AREA_DT) if hold else 118
     progress_every = 40 if hold else 400
     area_terms = ('hold_area = true\n' if hold else '')
     note = ("# --hold-area: each cell's area held (membrane.hold_area, docs/method/ibm.md (I.32)) in\n"
@@ -233,22 +235,23 @@ def write_rbc(args):
 # script, not this file.
 #
 # Cells:    the membrane of cases/rbc-shear.toml (Fedosov et al. 2010, mu0 = 6.3 pN/um, on the
-#           642-node biconcave mesh), a stiff global area penalty kA = 12000 pN/um (1900 mu0,
-#           still below the bilayer's own area modulus, 0.3-0.5 N/m) and its volume held at rest
-#           (membrane.hold_volume, docs/method/ibm.md (I.31)); discs in the shear plane on a
+#           642-node biconcave mesh, bending in its quadratic form), a stiff global area
+#           penalty kA = 18000 pN/um (2860 mu0, still below the bilayer's own area modulus,
+#           0.3-0.5 N/m) and its volume held at rest (membrane.hold_volume, docs/method/ibm.md
+#           (I.31)); discs in the shear plane on a
 #           jittered lattice of {RBC_SLOTS[0]} x {RBC_SLOTS[1]} x {RBC_SLOTS[2]} slots.
 # Shows:    50 cells sharing one topology; [contact] between cells, self and walls (docs/method.md
 #           (C.7)); the relative viscosity eta_r = tau_w/(eta gamma_dot) (wall_shear_stress, (C.8));
 #           membrane_overlap and membrane_change over all cells.
 # Run:      OMP_NUM_THREADS=1 build/velum run cases/suspension-rbc-3d.toml -o out/susp-rbc
-#           (t gamma_dot = 20; docs/validation.md, suspension-rbc-3d, for its numbers and cost)
+#           (t gamma_dot = {end * RBC_GAMMA_DOT:.0f}; docs/validation.md, suspension-rbc-3d, for its
+#           numbers and cost)
 # Units:    um, pN, s; eta = 10.7 mPa s inside and outside, gamma_dot = {RBC_GAMMA_DOT:g} 1/s (Ca =
 #           eta gamma_dot R0/mu0 = 0.88), Re = gamma_dot R0^2/nu = 0.1; channel {lx:.2f} x {ly:.2f} x
 #           {lz:.2f} um, periodic in x and z, h = {RBC_H:.4f} um (R0/h = 6).
-# Expected: volumes held to 2e-15; areas within 0.13 %; no crossing triangles between cells;
-#           but up to 4 crossing pairs within a cell from t gamma_dot = 13 (folds at the rims),
-#           and eta_r = 1.83 +- 0.03 over t gamma_dot = 6-20 (docs/validation.md,
-#           suspension-rbc-3d).
+# Expected: volumes held to 3e-15; areas within 0.09 %; no crossing triangles between cells
+#           or within a cell; eta_r = 1.84 +- 0.03 over t gamma_dot = 10-40 (docs/validation.md,
+#           suspension-rbc-3d); about 45 min on one thread.
 dimension = 3
 title = "{n} red cells in shear (massless, volume held, contact)"
 
@@ -300,11 +303,12 @@ hold_volume = true
   style = "bend/dihedral"
   B = 0.24
   kb_from = "fedosov"
+  energy = "quadratic"
   [[membrane.force]]
   style = "area/local"
   ka = 141.6
 {"" if hold else GLOBAL_AREA}""")
-    w(probe_tables("r00", 0.6, (HOLD_AREA_END / 2 if hold else 6.0) / RBC_GAMMA_DOT))
+    w(probe_tables("r00", 0.6, (HOLD_AREA_END / 2 if hold else PENALTY_T_START) / RBC_GAMMA_DOT))
     output = args.output or "cases/suspension-rbc-3d.toml"
     with open(output, "w") as f:
         f.write("".join(out))
