@@ -128,7 +128,7 @@ double Contact<Dim>::add_forces(std::span<const std::span<const Vec<Dim>>> posit
               positions.size(), forces.size());
   energy_ = {};
   if (positions.size() > 1) energy_.between = pair_between(positions, forces);
-  for (const Self& s : self_)
+  for (Self& s : self_)
     energy_.self += pair_self(s, positions[static_cast<std::size_t>(s.body)],
                               forces[static_cast<std::size_t>(s.body)]);
   if (!walls_.empty())
@@ -168,22 +168,41 @@ double Contact<Dim>::pair_between(std::span<const std::span<const Vec<Dim>>> pos
 }
 
 template <int Dim>
-double Contact<Dim>::pair_self(const Self& s, std::span<const Vec<Dim>> x, std::span<Vec<Dim>> f) {
-  // A node i within d0 of a cell is within ρ = d0 + ℓ of each of its vertices (ℓ the longest
-  // edge now: every point of a cell is within ℓ of each vertex). So the (node, cell) pairs come
-  // from the node pairs (i, j) closer than ρ, through the cells around j, each cell once (from
-  // its lowest vertex). A pair of nodes closer than the exclusion R at rest is skipped at once:
-  // every cell around j is then closer than R to i at rest (and the other way round), a
-  // neighbour. This leaves the in-plane neighbourhood, most of the candidates, untouched.
+bool Contact<Dim>::list_holds(const Self& s, std::span<const Vec<Dim>> x) const {
+  // (C.7b) A node–cell distance changes by at most the largest displacement of its four points
+  // relative to any common translation, twice the largest one about the mean displacement.
+  if (s.searched_at.size() != x.size()) return false;
+  Vec<Dim> mean{};
+  for (std::size_t i = 0; i < x.size(); ++i) mean += x[i] - s.searched_at[i];
+  mean /= static_cast<double>(x.size());
+  double largest2 = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Vec<Dim> d = x[i] - s.searched_at[i] - mean;
+    largest2 = std::max(largest2, dot(d, d));
+  }
+  const double skin = skin_fraction * d0_;
+  return 4.0 * largest2 < skin * skin;
+}
+
+template <int Dim>
+void Contact<Dim>::search_self(Self& s, std::span<const Vec<Dim>> x) {
+  // A node i within r of a cell is within r + ℓ of each of its vertices (ℓ the longest edge
+  // now: every point of a cell is within ℓ of each vertex). So the (node, cell) pairs within
+  // d0 + skin come from the node pairs (i, j) closer than ρ = d0 + skin + ℓ, through the cells
+  // around j, each cell once (from its lowest vertex). A pair of nodes closer than the
+  // exclusion R at rest is skipped at once: every cell around j is then closer than R to i at
+  // rest (and the other way round), a neighbour. This leaves the in-plane neighbourhood, most
+  // of the candidates, untouched.
   const auto& cells = s.topology->cells();
   double longest2 = 0.0;
   for (const auto& e : s.topology->edges()) {
     const Vec<Dim> d = x[static_cast<std::size_t>(e.a)] - x[static_cast<std::size_t>(e.b)];
     longest2 = std::max(longest2, dot(d, d));
   }
-  const double rho = d0_ + std::sqrt(longest2), R2 = s.exclusion * s.exclusion;
+  const double reach = d0_ * (1.0 + skin_fraction);
+  const double rho = reach + std::sqrt(longest2), R2 = s.exclusion * s.exclusion;
   cells_.build(x, rho);
-  double energy = 0.0;
+  s.near.clear();
   auto visit = [&](int i, int j) { // node i against the cells around node j
     const auto ui = static_cast<std::size_t>(i);
     const auto first = s.cells.begin() + s.start[ui], last = s.cells.begin() + s.start[ui + 1];
@@ -193,18 +212,10 @@ double Contact<Dim>::pair_self(const Self& s, std::span<const Vec<Dim>> x, std::
       const auto& cv = cells[static_cast<std::size_t>(cell)];
       if (*std::min_element(cv.begin(), cv.end()) != j) continue; // each cell from one vertex
       if (std::binary_search(first, last, cell)) continue;        // neighbours at rest
-      const auto v = cell_points<Dim>(x, cv);
       std::array<double, Dim> w;
       Vec<Dim> q;
-      const double dist = cell_distance<Dim>(x[ui], v, w, q);
-      if (dist >= d0_ || dist == 0.0) continue;
-      const double gap = d0_ - dist;
-      energy += 0.5 * k_ * gap * gap;
-      // −∂W/∂x_i on the node; −w_a times it on vertex a (the envelope theorem, closest_point.hpp).
-      const Vec<Dim> fi = (x[ui] - q) * (k_ * gap / dist);
-      f[ui] += fi;
-      for (int a = 0; a < Dim; ++a)
-        f[static_cast<std::size_t>(cv[a])] -= fi * w[static_cast<std::size_t>(a)];
+      if (cell_distance<Dim>(x[ui], cell_points<Dim>(x, cv), w, q) < reach)
+        s.near.emplace_back(i, cell);
     }
   };
   const double rho2 = rho * rho;
@@ -215,6 +226,33 @@ double Contact<Dim>::pair_self(const Self& s, std::span<const Vec<Dim>> x, std::
     visit(i, j);
     visit(j, i);
   });
+  // Sorted, the pairs in range are visited in one order whenever the list was searched, so the
+  // forces do not depend on it (a restarted run rebuilds its list at once).
+  std::sort(s.near.begin(), s.near.end());
+  s.searched_at.assign(x.begin(), x.end());
+  ++self_searches_;
+}
+
+template <int Dim>
+double Contact<Dim>::pair_self(Self& s, std::span<const Vec<Dim>> x, std::span<Vec<Dim>> f) {
+  if (!list_holds(s, x)) search_self(s, x);
+  const auto& cells = s.topology->cells();
+  double energy = 0.0;
+  for (const auto& [i, cell] : s.near) {
+    const auto ui = static_cast<std::size_t>(i);
+    const auto& cv = cells[static_cast<std::size_t>(cell)];
+    std::array<double, Dim> w;
+    Vec<Dim> q;
+    const double dist = cell_distance<Dim>(x[ui], cell_points<Dim>(x, cv), w, q);
+    if (dist >= d0_ || dist == 0.0) continue;
+    const double gap = d0_ - dist;
+    energy += 0.5 * k_ * gap * gap;
+    // −∂W/∂x_i on the node; −w_a times it on vertex a (the envelope theorem, closest_point.hpp).
+    const Vec<Dim> fi = (x[ui] - q) * (k_ * gap / dist);
+    f[ui] += fi;
+    for (int a = 0; a < Dim; ++a)
+      f[static_cast<std::size_t>(cv[a])] -= fi * w[static_cast<std::size_t>(a)];
+  }
   return energy;
 }
 

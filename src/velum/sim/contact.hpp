@@ -65,6 +65,8 @@ public:
   /// How many (node, cell) pairs of body `body`'s self-contact are neighbours at rest (0 without
   /// self-contact).
   std::size_t excluded_pairs(int body) const;
+  /// How many times the self-contact lists were searched so far, all bodies together (C.7b).
+  std::size_t self_searches() const { return self_searches_; }
 
 private:
   struct Self {
@@ -74,10 +76,20 @@ private:
     double exclusion = 0.0;
     std::vector<int> start, cells; // per node, its excluded cells (sorted): cells[start[i], ..)
     std::vector<int> incident_start, incident; // per node, the cells holding it
+    // The Verlet list (docs/method.md (C.7b)): the (node, cell) pairs within d0 + skin at the
+    // last search, sorted, and the positions then.
+    std::vector<std::pair<int, int>> near;
+    std::vector<Vec<Dim>> searched_at;
   };
+  /// The self-contact list's skin over d0 (C.7b).
+  static constexpr double skin_fraction = 0.5;
+  /// Whether body `s`'s list still holds every pair within d0 at `x` (C.7b).
+  bool list_holds(const Self& s, std::span<const Vec<Dim>> x) const;
+  /// Body `s`'s pairs within d0 + skin at `x`, by the cell-list search.
+  void search_self(Self& s, std::span<const Vec<Dim>> x);
   double pair_between(std::span<const std::span<const Vec<Dim>>> x,
                       std::span<const std::span<Vec<Dim>>> f);
-  double pair_self(const Self& s, std::span<const Vec<Dim>> x, std::span<Vec<Dim>> f);
+  double pair_self(Self& s, std::span<const Vec<Dim>> x, std::span<Vec<Dim>> f);
   double pair_walls(std::span<const Vec<Dim>> x, std::span<Vec<Dim>> f) const;
 
   double d0_, k_;
@@ -85,11 +97,11 @@ private:
   std::vector<ContactWall> walls_;
   Periodicity<Dim> periodic_;
   ContactEnergy energy_;
+  std::size_t self_searches_ = 0;
   // All bodies' nodes in one list for the search.
   std::vector<Vec<Dim>> flat_;
   std::vector<int> body_of_, node_of_;
   CellList<Dim> cells_;
-  std::vector<int> near_; // self-contact: the nodes near one cell
 };
 
 } // namespace velum::sim

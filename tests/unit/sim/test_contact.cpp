@@ -384,6 +384,41 @@ TEST(Contact, SelfContactIsMinusTheEnergyGradientWithNoNetForceOrTorque3D) {
   check_self_gradient_and_balance<3>();
 }
 
+TEST(Contact, TheSelfContactListGivesTheForcesOfAFreshSearchBitForBit) {
+  // (C.7b) An icosphere squashed step by step until its poles press into each other, while it
+  // drifts and turns: one Contact keeps its Verlet list across the steps (searching again only
+  // when a node has moved by a quarter of d0 about the mean), a fresh Contact searches at every
+  // step; the forces and energies agree bit for bit, pairs in range coming and going.
+  const auto m = mesh::icosphere(2, Vec3{}, 1.0);
+  const double d0 = 0.12, k = 50.0;
+  sim::Contact<3> kept(d0, k);
+  kept.add_self(0, m.topology, m.points, 0.5);
+  int in_range_steps = 0;
+  for (int step = 0; step <= 200; ++step) {
+    const double squash = 1.0 - 0.0049 * step, turn = 0.01 * step;
+    std::vector<Vec3> x = m.points;
+    for (auto& p : x) {
+      p[2] *= squash;
+      const double px = p[0], py = p[1];
+      p[0] = std::cos(turn) * px - std::sin(turn) * py + 0.003 * step;
+      p[1] = std::sin(turn) * px + std::cos(turn) * py;
+    }
+    std::vector<Vec3> fk(x.size()), ff(x.size());
+    sim::Contact<3> fresh(d0, k);
+    fresh.add_self(0, m.topology, m.points, 0.5);
+    const double ek = self_energy(kept, x, fk), ef = self_energy(fresh, x, ff);
+    ASSERT_EQ(ek, ef) << "step " << step;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (int d = 0; d < 3; ++d) ASSERT_EQ(fk[i][d], ff[i][d]) << "step " << step;
+    in_range_steps += ek > 0.0;
+  }
+  EXPECT_GT(in_range_steps, 10);
+  EXPECT_LT(in_range_steps, 190);
+  // The turn moves the nodes by up to 0.01 a step, against the list's allowance of d0/4 = 0.03.
+  EXPECT_LT(kept.self_searches(), 100u);
+  EXPECT_GT(kept.self_searches(), 40u);
+}
+
 TEST(Contact, SelfContactLeavesOutTheCellsNearANodeAtRest) {
   // An icosphere at rest, d0 larger than its edges (≈ 0.32 at level 2): with the exclusion 2 d0
   // no pair is in range; with an exclusion below the shortest edge only the cells holding each
