@@ -46,6 +46,55 @@ void MasslessTransfer<Dim>::spread(std::span<const Vec<Dim>> x, std::span<const 
   }
 }
 
+template <int Dim>
+void MasslessTransfer<Dim>::stencils_at(std::span<const Vec<Dim>> x, Stencils& s) const {
+  const std::size_t n = x.size();
+  s.resize(Dim * n);
+  for (int c = 0; c < Dim; ++c) {
+    const auto g = velocity_layout<Dim>(*ns_, c, ns_->u(c).data());
+    const auto first = static_cast<std::size_t>(c) * n;
+    const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (m > 2048)
+    for (std::ptrdiff_t i = 0; i < m; ++i)
+      s[first + static_cast<std::size_t>(i)] =
+          make_stencil(kernel_, g, x[static_cast<std::size_t>(i)]);
+  }
+}
+
+template <int Dim>
+void MasslessTransfer<Dim>::velocity_at(const Stencils& s, std::span<Vec<Dim>> u) {
+  const std::size_t n = u.size();
+  VELUM_CHECK(s.size() == Dim * n && n <= values_.size(),
+              "massless transfer: {} stencils for {} values", s.size(), n);
+  const std::span<double> v(values_.data(), n);
+  for (int c = 0; c < Dim; ++c) {
+    const double* data = velocity_layout<Dim>(*ns_, c, ns_->u(c).data()).data;
+    const auto first = static_cast<std::size_t>(c) * n;
+    const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (m > 2048)
+    for (std::ptrdiff_t i = 0; i < m; ++i)
+      v[static_cast<std::size_t>(i)] =
+          interpolate_one(s[first + static_cast<std::size_t>(i)], data);
+    ns_->sum_over_processes(v); // each process's samples (ibm.md (I.4))
+    for (std::size_t i = 0; i < n; ++i) u[i][c] = v[i];
+  }
+}
+
+template <int Dim>
+void MasslessTransfer<Dim>::spread(const Stencils& s, std::span<const Vec<Dim>> F) {
+  const std::size_t n = F.size();
+  VELUM_CHECK(s.size() == Dim * n, "massless transfer: {} stencils for {} forces", s.size(), n);
+  // (I.5) with F_l ΔV_l = F_i / ρ_f, as spread(x, F) and ibm::spread compute it.
+  const double volume = 1.0 / ns_->params().density;
+  for (int c = 0; c < Dim; ++c) {
+    const auto g = velocity_layout<Dim>(*ns_, c, ns_->force(c).data());
+    const double inv_hd = 1.0 / std::pow(g.h, Dim);
+    const auto first = static_cast<std::size_t>(c) * n;
+    for (std::size_t i = 0; i < n; ++i) // serial: two points may share grid samples
+      spread_one(s[first + i], g.data, F[i][c] * volume * inv_hd);
+  }
+}
+
 template class MasslessTransfer<2>;
 template class MasslessTransfer<3>;
 

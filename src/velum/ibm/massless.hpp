@@ -28,6 +28,16 @@ public:
   /// per unit mass): the fluid receives them as they are, with no no-slip target.
   void spread(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> F);
 
+  /// The kernel stencils of points, one per point and velocity component ([c n + i]), for the
+  /// overloads below: the three transfers at X^{n+½} of a step ((I.24)–(I.26)) share one set.
+  /// A stencil's offsets serve the velocity and the force alike (one layout per component).
+  using Stencils = std::vector<MarkerStencil<Dim>>;
+  /// The stencils of the points `x` into `s` (resized to Dim x.size(), allocated on first use).
+  void stencils_at(std::span<const Vec<Dim>> x, Stencils& s) const;
+  /// velocity_at and spread of the points whose stencils are `s`: the same numbers bit for bit.
+  void velocity_at(const Stencils& s, std::span<Vec<Dim>> u);
+  void spread(const Stencils& s, std::span<const Vec<Dim>> F);
+
 private:
   fluid::Fluid<Dim>* ns_;
   Kernel kernel_;

@@ -136,7 +136,8 @@ void FsiCoupling<Dim>::spread_massless() {
     w.x_start.assign(x.begin(), x.end());
     massless_->velocity_at(x, w.v_mean);
     for (std::size_t i = 0; i < x.size(); ++i) w.x_half[i] = x[i] + (0.5 * dt) * w.v_mean[i];
-    massless_->velocity_at(w.x_half, w.u_half);
+    massless_->stencils_at(w.x_half, w.stencils_half); // shared by (I.24)–(I.26)
+    massless_->velocity_at(w.stencils_half, w.u_half);
     // (I.25) the membrane's forces at X^{n+½} (every term and the external loads), and the
     // ghosts' pull over the step (I.28)–(I.29), spread.
     membranes_[b].model().compute_forces(w.x_half, w.v_mean, w.force);
@@ -145,7 +146,7 @@ void FsiCoupling<Dim>::spread_massless() {
                                {w.ghost_y, w.ghost_v}, w.force);
     if (contact_) // (C.7) at X^n
       for (std::size_t i = 0; i < x.size(); ++i) w.force[i] += contact_force_[b][i];
-    massless_->spread(w.x_half, w.force);
+    massless_->spread(w.stencils_half, w.force);
   }
 }
 
@@ -157,7 +158,7 @@ void FsiCoupling<Dim>::move_massless(double dt) {
     auto& solver = *membranes_[b].solver;
     auto& m = solver.model().membrane();
     // (I.26) U^{n+½} = I[(u^n + u^{n+1})/2](X^{n+½}); X^{n+1} = X^n + Δt U^{n+½}.
-    massless_->velocity_at(w.x_half, m.velocities());
+    massless_->velocity_at(w.stencils_half, m.velocities());
     auto& x = m.positions();
     for (std::size_t i = 0; i < x.size(); ++i)
       m.velocities()[i] = 0.5 * (m.velocities()[i] + w.u_half[i]);

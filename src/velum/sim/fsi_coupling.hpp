@@ -37,6 +37,7 @@ struct MarkerWork {
   /// A massless membrane (ibm.md (I.24)–(I.26)), per node: X^{n+½}, the velocity u^n there, and
   /// the force F^{n+½} spread into the fluid (empty for the others)
   std::vector<Vec<Dim>> x_half, u_half, force;
+  std::vector<ibm::MarkerStencil<Dim>> stencils_half; ///< the kernel stencils at X^{n+½}
   /// coupling = "penalty" (ibm.md (I.28)–(I.30)), per node: the ghosts' positions and velocities
   /// and their springs' stiffness and dashpots (empty for the others)
   std::vector<Vec<Dim>> ghost_y, ghost_v;
