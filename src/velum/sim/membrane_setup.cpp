@@ -309,7 +309,10 @@ build_membrane(const config::Node& t, const std::filesystem::path& case_dir,
     if (s.penalty) model.membrane().masses() = std::move(masses);
   } else {
     try {
-      s.substeps = auto_substeps(t.get<int>("substeps"), s.omega_max, dt);
+      for (const auto& term : model.terms())
+        s.damping_rate += term->max_damping_rate(model.membrane().masses());
+      // (S.43) the damping's rate limits the explicit step as ω_max does.
+      s.substeps = auto_substeps(t.get<int>("substeps"), std::max(s.omega_max, s.damping_rate), dt);
     } catch (const Error& e) {
       t.fail("substeps", fmt::format("membrane '{}': {}", s.name, e.what()));
     }

@@ -28,6 +28,7 @@ struct MembraneSetup {
   std::string integrator;          ///< integrator name
   int substeps = 1;                ///< structural steps per time step
   double omega_max = 0.0;          ///< highest angular frequency at t = 0 [rad/s]
+  double damping_rate = 0.0;       ///< the dissipative terms' largest rate, summed [1/s] (S.43)
   std::vector<Vec<Dim>> reference; ///< positions at t = 0 (for displacements)
   /// membrane.coupling = "massless" or "penalty": its nodes move with the fluid and its forces
   /// are spread into it (ibm.md (I.24)–(I.26))

@@ -414,10 +414,11 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
       continue;
     }
     // Explicit integrators: stable for ω_max·(dt/K) below ~2 (symplectic) or 2.8 (RK4).
-    const double w = s.omega_max * dt / s.substeps;
-    log->info("membrane '{}': {} nodes, {} terms, {}, {} sub-step(s) per step; ω_max·dt/K = {:.3g}",
-              s.name, s.model().membrane().n_nodes(), s.model().terms().size(), s.integrator,
-              s.substeps, w);
+    const double w = s.omega_max * dt / s.substeps, rd = s.damping_rate * dt / s.substeps;
+    log->info(
+        "membrane '{}': {} nodes, {} terms, {}, {} sub-step(s) per step; ω_max·dt/K = {:.3g}{}",
+        s.name, s.model().membrane().n_nodes(), s.model().terms().size(), s.integrator, s.substeps,
+        w, rd > 0.0 ? fmt::format(", the damping's rate·dt/K = {:.3g} (S.43)", rd) : "");
     if (s.substeps > 10000)
       log->warn("membrane '{}': {} structural sub-steps per time step: each step is slow, and an "
                 "interrupt (Ctrl-C, SIGTERM) waits for the step to finish",
@@ -426,6 +427,11 @@ RunResult Simulation<Dim>::run(const std::filesystem::path& out, const RunContro
       log->warn("membrane '{}': ω_max·dt/K = {:.3g} > 2: explicit integration will likely be "
                 "unstable; set membrane.substeps = 0 (automatic) or at least {:.0f}",
                 s.name, w, std::ceil(s.omega_max * dt / 1.0));
+    if (rd > 2.0)
+      log->warn("membrane '{}': the damping's rate·dt/K = {:.3g} > 2 (docs/method/structure.md "
+                "(S.43)): explicit integration will likely be unstable; set membrane.substeps = 0 "
+                "(automatic) or at least {:.0f}",
+                s.name, rd, std::ceil(s.damping_rate * dt / 1.0));
   }
   if (fluid_) {
     const auto& g = fluid_->grid();

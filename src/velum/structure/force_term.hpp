@@ -34,6 +34,10 @@ public:
                                    std::span<VecD> /*f*/) const {}
   /// True when the forces are -grad energy (false: damping).
   virtual bool is_conservative() const { return true; }
+  /// A dissipative term's largest rate [1/s] with the node masses `m`: a Gershgorin bound on
+  /// the eigenvalues of M⁻¹Γ, Γ the matrix of its velocity forces F = −Γ v. An explicit
+  /// integrator needs it times the step below ~2, as ω_max (docs/method/structure.md (S.43)).
+  virtual double max_damping_rate(std::span<const double> /*m*/) const { return 0.0; }
   /// True when the energy is invariant under rigid translations and rotations, so the forces
   /// have zero net force and zero net torque (springs, bending, area, volume, pressure on a
   /// closed membrane).

@@ -90,3 +90,40 @@ TEST(MembraneViscosity, SimpleShearOfAnEquilateralLatticeDissipatesEtaGammaDotSq
 
 } // namespace
 } // namespace velum::structure
+
+namespace velum::structure {
+namespace {
+
+TEST(MembraneViscosity, ItsDampingRateBoundsTheLargestEigenvalueOfTheDampingMatrix) {
+  // (S.43) max_damping_rate is a Gershgorin bound on M⁻¹Γ: the power iteration's largest
+  // eigenvalue (Γ v = −F(v); unequal masses) lies below it, and not far below.
+  auto ico = testing::icosphere(2, 1.0);
+  Membrane<3> rest(ico.topo, ico.x);
+  const double eta_m = 0.3;
+  const auto term = make_term<3>("damping/membrane", rest, {{"eta_m", eta_m}});
+  std::vector<double> m(ico.x.size());
+  for (std::size_t i = 0; i < m.size(); ++i) m[i] = 1.0 + 0.5 * static_cast<double>(i % 3);
+  const double bound = term->max_damping_rate(m);
+  auto v = testing::perturbed<3>(std::vector<Vec3>(ico.x.size(), Vec3{}), 1.0, 11);
+  double lambda = 0.0;
+  for (int it = 0; it < 2000; ++it) {
+    std::vector<Vec3> f(v.size(), Vec3{});
+    term->add_velocity_forces(ico.x, v, f);
+    double n2 = 0.0, vv = 0.0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      f[i] = f[i] * (-1.0 / m[i]); // M⁻¹Γ v
+      vv += dot(v[i], v[i]);
+      n2 += dot(f[i], f[i]);
+    }
+    lambda = std::sqrt(n2 / vv);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = f[i] / std::sqrt(n2);
+  }
+  EXPECT_LE(lambda, bound);
+  EXPECT_GT(lambda, 0.25 * bound);
+  // damping/viscous: γ / min m exactly.
+  const auto damping = make_term<3>("damping/viscous", rest, {{"gamma", 0.6}});
+  EXPECT_DOUBLE_EQ(damping->max_damping_rate(m), 0.6);
+}
+
+} // namespace
+} // namespace velum::structure

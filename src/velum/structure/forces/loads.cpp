@@ -4,6 +4,8 @@
 #include "velum/structure/parallel.hpp"
 #include "velum/structure/param_spec.hpp"
 
+#include <algorithm>
+
 namespace velum::structure {
 
 namespace {
@@ -139,6 +141,14 @@ template <int Dim>
 void ViscousDamping<Dim>::add_velocity_forces(std::span<const VecD>, std::span<const VecD> v,
                                               std::span<VecD> f) const {
   for_items(v.size(), [&](std::size_t i) { f[i] -= v[i] * gamma_; });
+}
+
+template <int Dim>
+double ViscousDamping<Dim>::max_damping_rate(std::span<const double> m) const {
+  double rate = 0.0;
+  for (double mi : m)
+    if (mi > 0.0) rate = std::max(rate, gamma_ / mi);
+  return rate;
 }
 
 template class Gravity<2>;

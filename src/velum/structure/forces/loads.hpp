@@ -93,6 +93,8 @@ public:
   std::string style() const override { return name; }
   void add_velocity_forces(std::span<const VecD> x, std::span<const VecD> v,
                            std::span<VecD> f) const override;
+  /// γ / min m_i (S.43).
+  double max_damping_rate(std::span<const double> m) const override;
   bool is_internal() const override { return false; }
   std::size_t n_elements() const override { return n_; }
 

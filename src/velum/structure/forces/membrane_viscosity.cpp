@@ -53,6 +53,21 @@ void MembraneViscosity<Dim>::add_velocity_forces(std::span<const VecD> x, std::s
   });
 }
 
+template <int Dim>
+double MembraneViscosity<Dim>::max_damping_rate(std::span<const double> m) const {
+  // (S.43) Row i of Γ holds γ_C ê êᵀ on the diagonal and −γ_C ê êᵀ off it for each of its
+  // edges, each of norm γ_C: its Gershgorin radius and centre add up to 2 γ_C deg_i.
+  std::vector<int> degree(m.size(), 0);
+  for (const E& s : e_) {
+    ++degree[static_cast<std::size_t>(s.a)];
+    ++degree[static_cast<std::size_t>(s.b)];
+  }
+  double rate = 0.0;
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (m[i] > 0.0) rate = std::max(rate, 2.0 * gamma_c_ * degree[i] / m[i]);
+  return rate;
+}
+
 template class MembraneViscosity<2>;
 template class MembraneViscosity<3>;
 

@@ -35,6 +35,8 @@ public:
   /// The pair forces are central and opposite: no net force or torque, and none for a rigid
   /// motion (S.41).
   bool is_internal() const override { return true; }
+  /// max_i 2 γ_C deg_i / m_i, deg_i the node's edges (S.43).
+  double max_damping_rate(std::span<const double> m) const override;
   std::size_t n_elements() const override { return e_.size(); }
   /// γ_C of every edge [N s/m] (S.42).
   double gamma_c() const { return gamma_c_; }
