@@ -3,7 +3,6 @@
 #include "velum/core/error.hpp"
 #include "velum/ibm/forcing.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace velum::ibm {
@@ -11,7 +10,7 @@ namespace velum::ibm {
 template <int Dim>
 MasslessTransfer<Dim>::MasslessTransfer(fluid::Fluid<Dim>& ns, Kernel kernel,
                                         std::size_t max_points)
-    : ns_(&ns), kernel_(kernel), values_(max_points), weights_(max_points) {
+    : ns_(&ns), kernel_(kernel), values_(max_points), own_(Dim * max_points) {
   const auto& g = ns.grid();
   for (int d = 1; d < Dim; ++d)
     VELUM_CHECK(std::abs(g.spacing[d] - g.spacing[0]) <= 1e-12 * g.spacing[0],
@@ -24,26 +23,8 @@ template <int Dim>
 void MasslessTransfer<Dim>::velocity_at(std::span<const Vec<Dim>> x, std::span<Vec<Dim>> u) {
   VELUM_CHECK(x.size() <= values_.size() && u.size() == x.size(),
               "massless transfer: {} points for {} values", x.size(), u.size());
-  const std::span<double> v(values_.data(), x.size());
-  for (int c = 0; c < Dim; ++c) {
-    ibm::interpolate<Dim>(kernel_, velocity_layout<Dim>(*ns_, c, ns_->u(c).data()), x, v);
-    ns_->sum_over_processes(v); // each process's samples (ibm.md (I.4))
-    for (std::size_t i = 0; i < x.size(); ++i) u[i][c] = v[i];
-  }
-}
-
-template <int Dim>
-void MasslessTransfer<Dim>::spread(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> F) {
-  VELUM_CHECK(x.size() <= values_.size() && F.size() == x.size(),
-              "massless transfer: {} points for {} forces", x.size(), F.size());
-  // (I.5) with F_l ΔV_l = F_i / ρ_f: the force per unit mass the fluid's momentum equation takes.
-  const std::span<double> q(values_.data(), x.size());
-  const std::span<double> w(weights_.data(), x.size());
-  std::fill(w.begin(), w.end(), 1.0 / ns_->params().density);
-  for (int c = 0; c < Dim; ++c) {
-    for (std::size_t i = 0; i < x.size(); ++i) q[i] = F[i][c];
-    ibm::spread<Dim>(kernel_, velocity_layout<Dim>(*ns_, c, ns_->force(c).data()), x, q, w);
-  }
+  stencils_at(x, own_);
+  velocity_at(own_, u);
 }
 
 template <int Dim>
@@ -84,7 +65,7 @@ template <int Dim>
 void MasslessTransfer<Dim>::spread(const Stencils& s, std::span<const Vec<Dim>> F) {
   const std::size_t n = F.size();
   VELUM_CHECK(s.size() == Dim * n, "massless transfer: {} stencils for {} forces", s.size(), n);
-  // (I.5) with F_l ΔV_l = F_i / ρ_f, as spread(x, F) and ibm::spread compute it.
+  // (I.5) with F_l ΔV_l = F_i / ρ_f, in ibm::spread's order of the factors.
   const double volume = 1.0 / ns_->params().density;
   for (int c = 0; c < Dim; ++c) {
     const auto g = velocity_layout<Dim>(*ns_, c, ns_->force(c).data());

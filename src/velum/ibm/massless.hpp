@@ -22,26 +22,27 @@ public:
   /// and have equal spacing on every axis. The buffers are allocated here, once.
   MasslessTransfer(fluid::Fluid<Dim>& ns, Kernel kernel, std::size_t max_points);
 
-  /// The fluid's velocity u (ns.u(c), as it is now) interpolated at the points `x` into `u`.
-  void velocity_at(std::span<const Vec<Dim>> x, std::span<Vec<Dim>> u);
-  /// Adds the point forces `F` [N, or N/m in 2D] at `x` to the fluid's body force (ns.force(c),
-  /// per unit mass): the fluid receives them as they are, with no no-slip target.
-  void spread(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> F);
-
-  /// The kernel stencils of points, one per point and velocity component ([c n + i]), for the
-  /// overloads below: the three transfers at X^{n+½} of a step ((I.24)–(I.26)) share one set.
-  /// A stencil's offsets serve the velocity and the force alike (one layout per component).
+  /// The kernel stencils of points, one per point and velocity component ([c n + i]): the three
+  /// transfers at X^{n+½} of a step ((I.24)–(I.26)) share one set. A stencil's offsets serve
+  /// the velocity and the force alike (one layout per component).
   using Stencils = std::vector<MarkerStencil<Dim>>;
   /// The stencils of the points `x` into `s` (resized to Dim x.size(), allocated on first use).
   void stencils_at(std::span<const Vec<Dim>> x, Stencils& s) const;
-  /// velocity_at and spread of the points whose stencils are `s`: the same numbers bit for bit.
+  /// The fluid's velocity u (ns.u(c), as it is now) interpolated into `u` at the points whose
+  /// stencils are `s`.
   void velocity_at(const Stencils& s, std::span<Vec<Dim>> u);
+  /// The same at the points `x`, through the transfer's own stencils.
+  void velocity_at(std::span<const Vec<Dim>> x, std::span<Vec<Dim>> u);
+  /// Adds the point forces `F` [N, or N/m in 2D] at the points whose stencils are `s` to the
+  /// fluid's body force (ns.force(c), per unit mass): the fluid receives them as they are, with
+  /// no no-slip target.
   void spread(const Stencils& s, std::span<const Vec<Dim>> F);
 
 private:
   fluid::Fluid<Dim>* ns_;
   Kernel kernel_;
-  std::vector<double> values_, weights_; // one component per call; ΔV = 1/ρ_f (I.5)
+  std::vector<double> values_; // one component per call
+  Stencils own_;               // velocity_at(x, u)'s stencils
 };
 
 } // namespace velum::ibm

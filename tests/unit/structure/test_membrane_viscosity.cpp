@@ -88,12 +88,6 @@ TEST(MembraneViscosity, SimpleShearOfAnEquilateralLatticeDissipatesEtaGammaDotSq
   EXPECT_NEAR(dissipation / area / (eta_m * shear * shear), 1.0 + 0.5 / nx, 1e-12);
 }
 
-} // namespace
-} // namespace velum::structure
-
-namespace velum::structure {
-namespace {
-
 TEST(MembraneViscosity, ItsDampingRateBoundsTheLargestEigenvalueOfTheDampingMatrix) {
   // (S.43) max_damping_rate is a Gershgorin bound on M⁻¹Γ: the power iteration's largest
   // eigenvalue (Γ v = −F(v); unequal masses) lies below it, and not far below.
