@@ -249,9 +249,9 @@ def write_rbc(args):
 # Units:    um, pN, s; eta = 10.7 mPa s inside and outside, gamma_dot = {RBC_GAMMA_DOT:g} 1/s (Ca =
 #           eta gamma_dot R0/mu0 = 0.88), Re = gamma_dot R0^2/nu = 0.1; channel {lx:.2f} x {ly:.2f} x
 #           {lz:.2f} um, periodic in x and z, h = {RBC_H:.4f} um (R0/h = 6).
-# Expected: volumes held to 3e-15; areas within 0.09 %; no crossing triangles between cells
+# Expected: volumes held to 2.2e-15; areas within 0.09 %; no crossing triangles between cells
 #           or within a cell; eta_r = 1.84 +- 0.03 over t gamma_dot = 10-40 (docs/validation.md,
-#           suspension-rbc-3d); about 45 min on one thread.
+#           suspension-rbc-3d); about 17 min on one thread.
 dimension = 3
 title = "{n} red cells in shear (massless, volume held, contact)"
 
